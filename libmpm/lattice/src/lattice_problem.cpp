@@ -17,7 +17,8 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
       keep_action_(options.cost.needsPreviousAction()),
       scratch_(lattice.dof()),
       scratch2_(lattice.dof()),
-      q_(lattice.dof()) {
+      q_(lattice.dof()),
+      vertices_(1 << 12) {
   if (options_.checks_per_step < 1) {
     throw std::invalid_argument("checks per step must be >= 1, got " +
                                 std::to_string(options_.checks_per_step));
@@ -46,21 +47,20 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
       throw std::invalid_argument("the largest end-effector step must be positive and finite");
     }
   }
-  vertices_.reserve(1 << 16);
 }
 
 StateKey LatticeProblem::startKey(const LatticeConfig& config) const {
   return lattice_.encode(config, lattice_.noAction());
 }
 
-LatticeProblem::Vertex& LatticeProblem::vertex(const int* config) {
-  return vertices_[lattice_.encode(config, 0)];
+std::uint32_t LatticeProblem::vertex(const int* config) {
+  return vertices_.findOrInsert(lattice_.encode(config, 0));
 }
 
 bool LatticeProblem::checkConfiguration(const double* q) { return !checker_.isColliding(q); }
 
 bool LatticeProblem::isFree(const int* config) {
-  Vertex& v = vertex(config);
+  Vertex& v = vertices_[vertex(config)];
   if (v.status == kUnknown) {
     for (std::size_t i = 0; i < lattice_.dof(); ++i) q_[i] = lattice_.toRadians(i, config[i]);
     v.status = checkConfiguration(q_.data()) ? kFree : kColliding;
@@ -70,15 +70,14 @@ bool LatticeProblem::isFree(const int* config) {
 
 bool LatticeProblem::isMoveFree(const int* config, int action) {
   const std::uint32_t bit = std::uint32_t{1} << action;
-  // References into an unordered_map stay valid when it inserts (and rehashes), so each
-  // vertex is looked up once.
-  Vertex& v = vertex(config);
-  if (v.edges_checked & bit) return (v.edges_free & bit) != 0;
+  const std::uint32_t v = vertex(config);
+  if (vertices_[v].edges_checked & bit) return (vertices_[v].edges_free & bit) != 0;
   const std::size_t dof = lattice_.dof();
   std::copy(config, config + dof, scratch2_.begin());
   bool free = lattice_.applyAction(scratch2_.data(), action);
   if (free) {
-    Vertex& end = vertex(scratch2_.data());
+    const std::uint32_t end = vertex(scratch2_.data());
+    const std::uint8_t end_status = vertices_[end].status;
     const int joint = Lattice::actionJoint(action);
     const double delta = lattice_.delta();
     const double step = delta * Lattice::actionSign(action);
@@ -91,15 +90,15 @@ bool LatticeProblem::isMoveFree(const int* config, int action) {
     // end is known to collide.
     constexpr double kMargin = 1.0 + 1e-9;
     std::array<double, 16> reach{};  // the constructor allows at most 16 joints
-    if (end.status != kColliding) {
+    if (end_status != kColliding) {
       for (std::size_t i = 0; i < dof; ++i) q_[i] = lattice_.toRadians(i, config[i]);
       checker_.jointClearance(q_.data(), 2.0 * delta, reach.data());
     }
     const double certified = reach[joint] / kMargin;
-    if (end.status == kColliding) {
+    if (end_status == kColliding) {
       free = false;
     } else if (delta < certified) {
-      end.status = kFree;
+      vertices_[end].status = kFree;
     } else {
       // The end first: its result is shared by every edge that meets there.
       free = isFree(scratch2_.data());
@@ -121,11 +120,11 @@ bool LatticeProblem::isMoveFree(const int* config, int action) {
     }
     // The move back from the other end is the same motion: record it there too.
     const std::uint32_t reverse = std::uint32_t{1} << (action ^ 1);
-    end.edges_checked |= reverse;
-    if (free) end.edges_free |= reverse;
+    vertices_[end].edges_checked |= reverse;
+    if (free) vertices_[end].edges_free |= reverse;
   }
-  v.edges_checked |= bit;
-  if (free) v.edges_free |= bit;
+  vertices_[v].edges_checked |= bit;
+  if (free) vertices_[v].edges_free |= bit;
   return free;
 }
 
@@ -160,13 +159,9 @@ bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
 double LatticeProblem::goalDistance(const int* config) {
   const auto* xy = std::get_if<EndEffectorGoal>(&goal_);
   if (!xy) return 0.0;
-  Vertex& v = vertex(config);
-  if (v.goal_distance < 0.0) {
-    for (std::size_t i = 0; i < lattice_.dof(); ++i) q_[i] = lattice_.toRadians(i, config[i]);
-    const auto p = checker_.endEffector(q_.data());
-    v.goal_distance = std::hypot(p[0] - xy->x, p[1] - xy->y);
-  }
-  return v.goal_distance;
+  for (std::size_t i = 0; i < lattice_.dof(); ++i) q_[i] = lattice_.toRadians(i, config[i]);
+  const auto p = checker_.endEffector(q_.data());
+  return std::hypot(p[0] - xy->x, p[1] - xy->y);
 }
 
 bool LatticeProblem::isGoal(StateKey state) {
@@ -193,11 +188,7 @@ double LatticeProblem::heuristic(StateKey state) {
   return unit * std::max(0.0, goalDistance(scratch_.data()) - tol) / max_ee_step_;
 }
 
-std::size_t LatticeProblem::memoryBytes() const {
-  // A node of std::unordered_map holds the pair, a next pointer and the cached hash.
-  const std::size_t node = sizeof(std::pair<const StateKey, Vertex>) + 2 * sizeof(void*);
-  return vertices_.size() * node + vertices_.bucket_count() * sizeof(void*);
-}
+std::size_t LatticeProblem::memoryBytes() const { return vertices_.bytes(); }
 
 double maxEndEffectorStep(const std::vector<double>& reach_from_joint, double delta) {
   double r = 0.0;

@@ -137,7 +137,7 @@ class Search {
     const double g = table_[state].g;
     successors_.clear();
     problem_.successors(key, successors_);
-    if (successors_.size() > StateTable::kMaxNodes - table_.size()) return false;
+    if (successors_.size() > StateTable::kMaxRecords - table_.size()) return false;
     ++stats_.expansions;
 
     // Pass 1: resolve keys to nodes (this may grow the table, so no node reference is held

@@ -5,13 +5,13 @@
 // no edge is checked twice in one search.
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "mpm/lattice/arm_checker.h"
 #include "mpm/lattice/cost_model.h"
 #include "mpm/lattice/lattice.h"
 #include "mpm/lattice/task.h"
+#include "mpm/search/key_table.h"
 #include "mpm/search/search_problem.h"
 
 namespace mpm {
@@ -34,7 +34,7 @@ class LatticeProblem : public SearchProblem {
   bool isEdgeValid(StateKey from, StateKey to) override;
   bool isGoal(StateKey state) override;
   double heuristic(StateKey state) override;
-  /// The vertex and edge cache, estimated as the hash map's nodes and buckets.
+  /// The vertex and edge cache (its capacity).
   std::size_t memoryBytes() const override;
 
   /// The key of a configuration reached by no move (the start).
@@ -52,13 +52,18 @@ class LatticeProblem : public SearchProblem {
 
  private:
   enum : std::uint8_t { kUnknown = 0, kFree = 1, kColliding = 2 };
+  /// What is known of one configuration: 24 bytes. The xy goal distance is not cached: the
+  /// search asks for a state's heuristic once and tests it for the goal once, so a cache
+  /// would save at most one forward kinematics per state for 8 bytes each.
   struct Vertex {
-    std::uint8_t status = kUnknown;
-    std::uint32_t edges_checked = 0;  ///< bit a: the move by action a has been checked
-    std::uint32_t edges_free = 0;     ///< bit a: ... and is free
-    double goal_distance = -1.0;      ///< xy goals: cached planar distance, < 0 unknown
+    StateKey key;                ///< the configuration, encoded with no action
+    std::uint32_t edges_checked;  ///< bit a: the move by action a has been checked
+    std::uint32_t edges_free;     ///< bit a: ... and is free
+    std::uint8_t status;
+    static Vertex fresh(StateKey key) { return {key, 0, 0, kUnknown}; }
   };
-  Vertex& vertex(const int* config);
+  /// The index of `config`'s record (stable; a reference is not, across an insertion).
+  std::uint32_t vertex(const int* config);
   bool checkConfiguration(const double* q);
 
   const Lattice& lattice_;
@@ -67,9 +72,9 @@ class LatticeProblem : public SearchProblem {
   LatticeProblemOptions options_;
   double max_ee_step_;
   bool keep_action_;
-  std::unordered_map<StateKey, Vertex> vertices_;
   std::vector<int> scratch_, scratch2_;
   std::vector<double> q_;
+  KeyTable<Vertex> vertices_;
 };
 
 /// Largest end-effector displacement of one unit move, an upper bound from the distances

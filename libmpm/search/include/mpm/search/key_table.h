@@ -1,0 +1,118 @@
+#pragma once
+// A map from StateKey to a small record, as an open-addressing hash table of 8-byte slots
+// (a record index and 32 hash bits) over the records themselves in one flat vector. No
+// per-record allocation and no pointer chase per lookup, unlike std::unordered_map (a heap
+// node per element): the search's state table and the lattice's collision cache are both
+// this, and both sit on the hot path of every expansion.
+//
+// Memory: records are dense (their size each), slots are at most half full, so 16 to 32
+// bytes of slots per record. Both live in doubling vectors.
+//
+// Records are addressed by index, stable for the table's life; references are not (the
+// record vector reallocates as it grows), so hold an index across an insertion.
+
+#include <cassert>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "mpm/search/search_problem.h"
+
+namespace mpm {
+
+/// `Record` has a public `StateKey key` and a static `Record fresh(StateKey)`, the record a
+/// new key starts with.
+template <class Record>
+class KeyTable {
+ public:
+  /// Index of no record; the largest index a table hands out is kNone - 1.
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  static constexpr std::size_t kMaxRecords = kNone - 1;
+
+  explicit KeyTable(std::size_t expected_records = 0) {
+    std::size_t slots = 16;
+    while (slots < 2 * expected_records) slots *= 2;
+    slots_.assign(slots, Slot{kNone, 0});
+    mask_ = slots - 1;
+    records_.reserve(expected_records);
+  }
+
+  /// The index of `key`'s record, appending Record::fresh(key) if `key` is new; `inserted`
+  /// says which. Precondition: !full().
+  std::uint32_t findOrInsert(StateKey key, bool& inserted) {
+    const std::uint64_t hash = mix(key);
+    const auto tag = static_cast<std::uint32_t>(hash >> 32);
+    std::size_t i = static_cast<std::size_t>(hash) & mask_;
+    while (true) {
+      const Slot& slot = slots_[i];
+      if (slot.index == kNone) break;
+      if (slot.tag == tag && records_[slot.index].key == key) {
+        inserted = false;
+        return slot.index;
+      }
+      i = (i + 1) & mask_;
+    }
+    assert(!full());
+    inserted = true;
+    const auto index = static_cast<std::uint32_t>(records_.size());
+    records_.push_back(Record::fresh(key));
+    if (2 * records_.size() > slots_.size()) {
+      grow();  // re-places every record, the new one included
+    } else {
+      slots_[i] = Slot{index, tag};
+    }
+    return index;
+  }
+
+  std::uint32_t findOrInsert(StateKey key) {
+    bool inserted = false;
+    return findOrInsert(key, inserted);
+  }
+
+  Record& operator[](std::uint32_t index) { return records_[index]; }
+  const Record& operator[](std::uint32_t index) const { return records_[index]; }
+
+  std::size_t size() const { return records_.size(); }
+  bool full() const { return records_.size() >= kMaxRecords; }
+
+  /// Bytes held (capacity, not size: that is what the allocator has handed out).
+  std::size_t bytes() const {
+    return records_.capacity() * sizeof(Record) + slots_.capacity() * sizeof(Slot);
+  }
+
+ private:
+  struct Slot {
+    std::uint32_t index;  ///< kNone if empty
+    std::uint32_t tag;    ///< high hash bits: most mismatches are rejected without a record read
+  };
+
+  /// splitmix64's finalizer: lattice keys are packed small integers whose low bits alone
+  /// would cluster badly under linear probing.
+  static std::uint64_t mix(std::uint64_t x) {
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ULL;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebULL;
+    x ^= x >> 31;
+    return x;
+  }
+
+  void grow() {
+    const std::size_t slots = 2 * slots_.size();
+    slots_.assign(slots, Slot{kNone, 0});
+    mask_ = slots - 1;
+    for (std::size_t n = 0; n < records_.size(); ++n) {
+      const std::uint64_t hash = mix(records_[n].key);
+      std::size_t i = static_cast<std::size_t>(hash) & mask_;
+      while (slots_[i].index != kNone) i = (i + 1) & mask_;
+      slots_[i] = Slot{static_cast<std::uint32_t>(n), static_cast<std::uint32_t>(hash >> 32)};
+    }
+  }
+
+  std::vector<Record> records_;
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+};
+
+}  // namespace mpm
