@@ -22,6 +22,7 @@ const char kUsage[] =
     "usage: mpm plan [scene options] --start a,b,... (--goal c,d,... | --goal-xy x,y\n"
     "                [--goal-tolerance E]) [--planner astar|wastar|lazy-astar] [--weight W]\n"
     "                [--units U] [--checks-per-step C] [--cost unit|smooth] [--smoothness c]\n"
+    "                [--heuristic prefix|l1]\n"
     "                [--time-limit S] [--max-expansions N] [--memory-limit MB] [--json]\n"
     "                [--path-out FILE]\n"
     "Plans on the lattice of joint angles (U steps per turn) from --start to a goal\n"
@@ -33,6 +34,9 @@ const char kUsage[] =
     "  --checks-per-step C   collision checks per unit move (default 8)\n"
     "  --cost M              unit (default) or smooth: 1 + c |a - previous a|_1\n"
     "  --smoothness c        c >= 0 for --cost smooth (default 1)\n"
+    "  --heuristic H         cfg goals: prefix (default: joint distance around where the\n"
+    "                        links nearest the base collide) or l1 (joint distance only);\n"
+    "                        the same optimal cost either way\n"
     "  --goal-tolerance E    xy goal radius in metres (default 0.05)\n"
     "  --time-limit S        wall-clock seconds (default 60)\n"
     "  --max-expansions N    stop after N expansions\n"
@@ -110,7 +114,7 @@ int runPlan(const std::vector<std::string>& argv) {
   std::set<std::string> valued = {"start",        "goal",       "goal-xy",    "goal-tolerance",
                                   "planner",      "weight",     "units",      "checks-per-step",
                                   "cost",         "smoothness", "time-limit", "max-expansions",
-                                  "memory-limit", "path-out"};
+                                  "memory-limit", "path-out",   "heuristic"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {"json"});
 
@@ -128,6 +132,10 @@ int runPlan(const std::vector<std::string>& argv) {
     cost = CostModel::fromName(cost_name, smoothness);
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(std::string("--cost: ") + e.what());
+  }
+  const std::string heuristic = args.text("heuristic").value_or("prefix");
+  if (heuristic != "prefix" && heuristic != "l1") {
+    throw cli::UsageError("--heuristic: '" + heuristic + "' is not prefix or l1");
   }
   const double time_limit = args.number("time-limit", 60.0, 0.0, 1e7);
   const long max_expansions = args.integer("max-expansions", -1, 1, 1L << 62);
@@ -156,6 +164,7 @@ int runPlan(const std::vector<std::string>& argv) {
   LatticePlannerOptions options;
   options.problem.checks_per_step = checks;
   options.problem.cost = cost;
+  options.problem.prefix_heuristic = heuristic == "prefix";
   options.search.weight = planner.weight;
   options.search.lazy = planner.lazy;
   if (max_expansions > 0)
@@ -177,6 +186,7 @@ int runPlan(const std::vector<std::string>& argv) {
                                     {"units", units},
                                     {"checks_per_step", checks},
                                     {"cost_model", cost.name()},
+                                    {"heuristic", heuristic},
                                     {"start_units", task.start}};
   if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();
   if (const auto* g = std::get_if<ConfigurationGoal>(&task.goal)) {

@@ -4,7 +4,8 @@ add_library(mpm_lattice STATIC
   src/cost_model.cpp
   src/lattice.cpp
   src/lattice_planner.cpp
-  src/lattice_problem.cpp)
+  src/lattice_problem.cpp
+  src/prefix_distance.cpp)
 add_library(mpm::lattice ALIAS mpm_lattice)
 set_target_properties(mpm_lattice PROPERTIES EXPORT_NAME lattice POSITION_INDEPENDENT_CODE ON)
 target_include_directories(mpm_lattice PUBLIC

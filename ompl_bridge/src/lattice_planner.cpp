@@ -90,6 +90,8 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si) : ob::Planner(
                               &LatticePlanner::getMaxExpansions, "0:1000:100000000");
   declareParam<double>("max_memory_mb", this, &LatticePlanner::setMaxMemoryMb,
                        &LatticePlanner::getMaxMemoryMb, "0.:64.:65536.");
+  declareParam<bool>("prefix_heuristic", this, &LatticePlanner::setPrefixHeuristic,
+                     &LatticePlanner::getPrefixHeuristic, "0,1");
   declareParam<bool>("export_tree", this, &LatticePlanner::setExportTree,
                      &LatticePlanner::getExportTree, "0,1");
 
@@ -283,6 +285,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   LatticeProblemOptions problem_options;
   problem_options.checks_per_step = checks_per_step_;
   problem_options.cost = CostModel::fromName(cost_model_, smoothness_);
+  problem_options.prefix_heuristic = prefix_heuristic_;
   LatticeProblem problem(lattice, *checker, lattice_goal, problem_options, max_ee_step);
   RecordingProblem recorder(problem, export_tree_, expansions_, edge_evaluations_);
 
@@ -390,7 +393,8 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
                       std::to_string(stats_.expansions) + " expansions");
     default:
       return fail(kExhausted, SearchStatus::kNoPath,
-                  "no path: every lattice configuration reachable from the start was explored (" +
+                  "no path: every lattice configuration reachable from the start from which "
+                  "the goal could still be reached was explored (" +
                       std::to_string(stats_.expansions) + " expansions at " +
                       std::to_string(units_) + " units per turn)");
   }

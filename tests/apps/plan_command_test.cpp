@@ -69,14 +69,21 @@ TEST(PlanCommand, PathOutWritesTheSameJson) {
 TEST(PlanCommand, OutcomesHaveTheirExitCodes) {
   // Default scene: the same task has no path with capsule links (their round ends do not
   // fit where the paper's cylinders pass): the lattice is exhausted.
-  auto r = runMpm("plan " + kTask + " --checks-per-step 1 --planner lazy-astar");
+  // The prefix heuristic proves it after one expansion (the first link is fenced in); the
+  // L1 heuristic explores it, which is what the limits below need.
+  auto r = runMpm("plan " + kTask + " --checks-per-step 1 --planner lazy-astar --json");
   EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
-  EXPECT_NE(r.out.find("no_path"), std::string::npos);
-  r = runMpm("plan " + kTask + " --max-expansions 5");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "no_path");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["stats"]["expansions"], 1);
+  r = runMpm("plan " + kTask + " --checks-per-step 1 --heuristic l1 --json");
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_GT(nlohmann::json::parse(r.out)["stats"]["expansions"], 1000);
+  const std::string explore = "plan " + kTask + " --heuristic l1";
+  r = runMpm(explore + " --max-expansions 5");
   EXPECT_EQ(r.exit_code, 5) << r.out;
-  r = runMpm("plan " + kTask + " --memory-limit 1");
+  r = runMpm(explore + " --memory-limit 1");
   EXPECT_EQ(r.exit_code, 6) << r.out;
-  r = runMpm("plan " + kTask + " --time-limit 0");
+  r = runMpm(explore + " --time-limit 0");
   EXPECT_EQ(r.exit_code, 4) << r.out;
   r = runMpm("plan --start -1.5707963267948966,0 --goal 0,1");  // straight down, into ball 1
   EXPECT_EQ(r.exit_code, 7) << r.out;

@@ -119,9 +119,12 @@ TEST(LatticeProblem, HeuristicsAreConsistentEverywhere) {
         const StateKey s = problem.startKey({a, b});
         succ.clear();
         problem.successors(s, succ);
+        // On the edges A* can take: collision-free ones (the prefix distance of a cfg goal
+        // is infinite where the first link collides, so only these edges matter).
         for (const Successor& t : succ) {
-          EXPECT_LE(problem.heuristic(s), t.cost + problem.heuristic(t.state) + 1e-12);
           ++edges;
+          if (!problem.isFree({a, b}) || !problem.isEdgeValid(s, t.state)) continue;
+          EXPECT_LE(problem.heuristic(s), t.cost + problem.heuristic(t.state) + 1e-12);
         }
         if (problem.isGoal(s)) {
           EXPECT_EQ(problem.heuristic(s), 0.0);

@@ -3,6 +3,7 @@ add_executable(mujoco_tests
   collision_checker_test.cpp
   planar_arm_checker_test.cpp
   plan_replay_test.cpp
+  prefix_collision_test.cpp
   planning_test.cpp
   scene_test.cpp)
 target_include_directories(mujoco_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -534,6 +534,11 @@ class WithoutClearance : public ArmChecker {
     return inner_.isColliding(q);
   }
   std::array<double, 3> endEffector(const double* q) override { return inner_.endEffector(q); }
+  // Prefix checks are not clearance: kept, so the heuristic and hence the plans are the same.
+  bool isPrefixColliding(const double* q, std::size_t joints) override {
+    return inner_.isPrefixColliding(q, joints);
+  }
+  bool checksPrefixes() const override { return inner_.checksPrefixes(); }
 
  private:
   ArmChecker& inner_;

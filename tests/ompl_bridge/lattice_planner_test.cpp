@@ -162,6 +162,7 @@ TEST_F(LatticePlannerTest, VariantsMatchTheSearchCore) {
 TEST_F(LatticePlannerTest, AnyValidityCheckerWorks) {
   const auto ours = makeSpaceInformation(defaultScene());
   auto direct = cfgSetup(ours, test::kStart, test::kCfgGoal);
+  planner_->setPrefixHeuristic(false);  // a foreign checker cannot check prefixes: like with like
   ASSERT_EQ(direct->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION);
   const auto direct_stats = planner_->searchStats();
 
@@ -173,6 +174,7 @@ TEST_F(LatticePlannerTest, AnyValidityCheckerWorks) {
     return checker->isValid(s);
   });
   auto wrapped = cfgSetup(si, test::kStart, test::kCfgGoal);
+  planner_->setPrefixHeuristic(false);
   ASSERT_EQ(wrapped->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_EQ(planner_->latticeCost(), test::kCfgCost);
   // The same search: the same validity of every configuration and edge.
@@ -217,6 +219,7 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
                                                                    {"goal_tolerance", "0.125"},
                                                                    {"max_expansions", "12345"},
                                                                    {"max_memory_mb", "512"},
+                                                                   {"prefix_heuristic", "0"},
                                                                    {"export_tree", "0"}};
   std::vector<std::string> names;
   planner.params().getParamNames(names);
@@ -235,6 +238,7 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
   EXPECT_EQ(planner.getCostModel(), "smooth");
   EXPECT_EQ(planner.getMaxExpansions(), 12345u);
   EXPECT_FALSE(planner.getExportTree());
+  EXPECT_FALSE(planner.getPrefixHeuristic());
   // Bad values are refused and leave the parameter as it was.
   for (const auto& [name, value] :
        std::vector<std::pair<std::string, std::string>>{{"weight", "0.5"},
@@ -433,6 +437,7 @@ TEST_F(LatticePlannerTest, ExhaustedLatticeIsNotATimeout) {
   const auto si = makeSpaceInformation(scene);
   auto ss = cfgSetup(si, {0.0, 0.0}, {M_PI - 0.5, 0.0});
   planner_->setUnits(32);
+  planner_->setPrefixHeuristic(false);  // explore the pocket, rather than prove it at once
   const ob::PlannerStatus status = ss->solve(kTimeLimit);
   EXPECT_NE(status, ob::PlannerStatus::TIMEOUT);
   EXPECT_EQ(status, ob::PlannerStatus::ABORT);  // OMPL 1.5.2: no INFEASIBLE

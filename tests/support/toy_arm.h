@@ -26,17 +26,14 @@ class ToyArm : public ArmChecker {
 
   bool isColliding(const double* q) override {
     ++collision_checks_;
-    const auto p = joints(q);
-    for (std::size_t i = 0; i < links_.size(); ++i) {
-      for (const Disc& d : discs_) {
-        if (segmentPointDistance(p[i], p[i + 1], {d.x, d.y}) < d.r) return true;
-      }
-      for (std::size_t k = i + 2; k < links_.size(); ++k) {
-        if (segmentDistance(p[i], p[i + 1], p[k], p[k + 1]) < self_distance_) return true;
-      }
-    }
-    return false;
+    return collides(q, links_.size());
   }
+
+  /// The first `joints` links move with the first `joints` joints alone.
+  bool isPrefixColliding(const double* q, std::size_t joints) override {
+    return collides(q, joints);
+  }
+  bool checksPrefixes() const override { return true; }
 
   std::array<double, 3> endEffector(const double* q) override {
     const auto p = joints(q);
@@ -66,10 +63,24 @@ class ToyArm : public ArmChecker {
 
  private:
   using P = std::array<double, 2>;
-  std::vector<P> joints(const double* q) const {
+  /// Whether links [0, n) touch a disc or each other (reads q[0, n) only).
+  bool collides(const double* q, std::size_t n) const {
+    const auto p = joints(q, n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (const Disc& d : discs_) {
+        if (segmentPointDistance(p[i], p[i + 1], {d.x, d.y}) < d.r) return true;
+      }
+      for (std::size_t k = i + 2; k < n; ++k) {
+        if (segmentDistance(p[i], p[i + 1], p[k], p[k + 1]) < self_distance_) return true;
+      }
+    }
+    return false;
+  }
+  std::vector<P> joints(const double* q) const { return joints(q, links_.size()); }
+  std::vector<P> joints(const double* q, std::size_t n) const {
     std::vector<P> p{{0.0, 0.0}};
     double angle = 0.0;
-    for (std::size_t i = 0; i < links_.size(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       angle += q[i];
       p.push_back(
           {p.back()[0] + links_[i] * std::cos(angle), p.back()[1] + links_[i] * std::sin(angle)});

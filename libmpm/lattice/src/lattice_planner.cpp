@@ -81,8 +81,8 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
       break;
     case SearchStatus::kNoPath:
       plan.message =
-          "no path: every lattice configuration reachable from the start was "
-          "explored at this resolution";
+          "no path: every lattice configuration reachable from the start from which the "
+          "goal could still be reached was explored at this resolution";
       break;
     case SearchStatus::kTimeout:
       plan.message = "stopped by the time limit";

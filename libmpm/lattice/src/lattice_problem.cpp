@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace mpm {
@@ -33,6 +34,10 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
   if (auto* cfg = std::get_if<ConfigurationGoal>(&goal_)) {
     if (!lattice_.contains(cfg->config)) {
       throw std::invalid_argument("the goal configuration is not on the lattice");
+    }
+    const std::size_t joints = PrefixDistance::jointsFor(lattice_, options_.prefix_cells);
+    if (options_.prefix_heuristic && checker_.checksPrefixes() && joints > 0) {
+      prefix_.emplace(lattice_, checker_, cfg->config, joints);
     }
   } else {
     const auto& xy = std::get<EndEffectorGoal>(goal_);
@@ -177,9 +182,13 @@ double LatticeProblem::heuristic(StateKey state) {
   const double unit = options_.cost.minActionCost();
   if (const auto* cfg = std::get_if<ConfigurationGoal>(&goal_)) {
     int sum = 0;
-    for (std::size_t i = 0; i < lattice_.dof(); ++i) {
-      sum += lattice_.distance(i, scratch_[i], cfg->config[i]);
+    std::size_t i = 0;
+    if (prefix_) {
+      sum = prefix_->distance(scratch_.data());
+      if (sum == PrefixDistance::kUnreachable) return std::numeric_limits<double>::infinity();
+      i = prefix_->joints();
     }
+    for (; i < lattice_.dof(); ++i) sum += lattice_.distance(i, scratch_[i], cfg->config[i]);
     return unit * sum;
   }
   // Each move brings the tip at most max_ee_step_ closer, and the goal ball is reached
@@ -188,7 +197,9 @@ double LatticeProblem::heuristic(StateKey state) {
   return unit * std::max(0.0, goalDistance(scratch_.data()) - tol) / max_ee_step_;
 }
 
-std::size_t LatticeProblem::memoryBytes() const { return vertices_.bytes(); }
+std::size_t LatticeProblem::memoryBytes() const {
+  return vertices_.bytes() + (prefix_ ? prefix_->bytes() : 0);
+}
 
 double maxEndEffectorStep(const std::vector<double>& reach_from_joint, double delta) {
   double r = 0.0;

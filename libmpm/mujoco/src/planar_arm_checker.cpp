@@ -748,6 +748,27 @@ bool PlanarArmChecker::isColliding(const double* q) {
   return fallback_->isColliding(q);
 }
 
+bool PlanarArmChecker::isPrefixColliding(const double* q, std::size_t joints) {
+  ++collision_checks_;
+  prefix_q_.assign(dof(), 0.0);
+  std::copy(q, q + std::min(joints, dof()), prefix_q_.begin());
+  computePoses(prefix_q_.data());
+  const std::uint32_t later = joints >= 32 ? 0u : ~((std::uint32_t{1} << joints) - 1);
+  bool unsure = false;
+  for (const Model::Pair& pair : model_->pairs) {
+    if ((model_->geoms[pair.a].joints | model_->geoms[pair.b].joints) & later) continue;
+    const contact::Verdict v = model_->test(*pose_, pair);
+    if (v == contact::Verdict::kTouch) return true;
+    unsure = unsure || v == contact::Verdict::kUnsure;
+  }
+  if (!unsure) return false;
+  // As isColliding: MuJoCo's answer where rounding could tip it, so both checkers give
+  // the same heuristic and hence the same plans.
+  ++fallbacks_;
+  if (!fallback_) fallback_ = std::make_unique<CollisionChecker>(scene_);
+  return fallback_->isPrefixColliding(prefix_q_.data(), joints);
+}
+
 std::array<double, 3> PlanarArmChecker::endEffector(const double* q) {
   computePoses(q);
   const int b = model_->site_body;

@@ -77,6 +77,10 @@ class LatticePlanner : public ompl::base::Planner {
   std::string getCostModel() const { return cost_model_; }
   void setSmoothness(double c);  ///< c >= 0 of the smooth cost model
   double getSmoothness() const { return smoothness_; }
+  /// Cfg goals: the prefix-distance heuristic (default) or, off, the plain L1 distance;
+  /// the same optimal costs either way (docs/DESIGN.md).
+  void setPrefixHeuristic(bool on) { prefix_heuristic_ = on; }
+  bool getPrefixHeuristic() const { return prefix_heuristic_; }
   /// GoalState goals: a lattice configuration within this joint-space distance (radians,
   /// si->distance) of the goal ends the search; 0: the nearest lattice configuration.
   void setGoalTolerance(double radians);
@@ -109,6 +113,7 @@ class LatticePlanner : public ompl::base::Planner {
   int checks_per_step_ = 8;
   std::string cost_model_ = "unit";
   double smoothness_ = 1.0;
+  bool prefix_heuristic_ = true;
   double goal_tolerance_ = 0.0;
   std::uint64_t max_expansions_ = 0;
   double max_memory_mb_ = 0.0;

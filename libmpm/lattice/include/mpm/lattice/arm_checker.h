@@ -2,7 +2,8 @@
 // What the lattice layer needs from a robot model: collision of a configuration and the
 // end-effector position. The MuJoCo layer implements it; tests implement it on toy worlds.
 //
-// Optionally, a checker can also bound how far the arm is from contact (clearance() and
+// Optionally, a checker can also tell collisions of the links nearest the base alone
+// (isPrefixColliding), and bound how far the arm is from contact (clearance() and
 // sweepBound(), or the finer jointClearance()): the lattice then certifies a whole move as
 // free from its start alone instead of sampling it (conservative advancement: no point of
 // a link rotated by theta about an axis at distance <= rho moves farther than rho theta).
@@ -52,6 +53,14 @@ class ArmChecker {
   /// work). The default derives them from clearance() and sweepBound(); checkers can do
   /// better, since a pair whose two geometries a joint moves together never limits it.
   virtual void jointClearance(const double* q, double horizon, double* radians);
+
+  /// Whether the links that only the first `joints` joints move (those no later joint
+  /// moves) collide, with the world or with each other, at `q`; reads q[0, joints) only.
+  /// True means every configuration with those first values collides, which is what lets
+  /// the lattice bound the cost to go on the first joints alone (PrefixDistance). False
+  /// certifies nothing: the default, for checkers that cannot tell (checksPrefixes()).
+  virtual bool isPrefixColliding(const double* /*q*/, std::size_t /*joints*/) { return false; }
+  virtual bool checksPrefixes() const { return false; }
 
   /// Configurations checked by isColliding so far.
   std::uint64_t collisionChecks() const { return collision_checks_; }

@@ -5,11 +5,13 @@
 // no edge is checked twice in one search.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "mpm/lattice/arm_checker.h"
 #include "mpm/lattice/cost_model.h"
 #include "mpm/lattice/lattice.h"
+#include "mpm/lattice/prefix_distance.h"
 #include "mpm/lattice/task.h"
 #include "mpm/search/key_table.h"
 #include "mpm/search/search_problem.h"
@@ -21,6 +23,12 @@ struct LatticeProblemOptions {
   /// move's start is valid by the time the edge is checked). C = 1 checks the end only.
   int checks_per_step = 8;
   CostModel cost = CostModel::unit();
+  /// Cfg goals: bound the cost to go with PrefixDistance when the checker can check
+  /// prefixes (a better heuristic, same optimal costs). Off: the plain L1 distance.
+  bool prefix_heuristic = true;
+  /// The prefix lattice's largest size in cells (4 bytes each): picks how many leading
+  /// joints PrefixDistance covers.
+  std::size_t prefix_cells = std::size_t{1} << 18;
 };
 
 class LatticeProblem : public SearchProblem {
@@ -47,6 +55,8 @@ class LatticeProblem : public SearchProblem {
 
   const Lattice& lattice() const { return lattice_; }
   const LatticeProblemOptions& options() const { return options_; }
+  /// The cfg goal's prefix distance, if the heuristic uses one.
+  const PrefixDistance* prefixDistance() const { return prefix_ ? &*prefix_ : nullptr; }
   /// Whether edge (`config`, `action`) is collision-free, checked once and cached.
   bool isMoveFree(const int* config, int action);
 
@@ -75,6 +85,7 @@ class LatticeProblem : public SearchProblem {
   std::vector<int> scratch_, scratch2_;
   std::vector<double> q_;
   KeyTable<Vertex> vertices_;
+  std::optional<PrefixDistance> prefix_;
 };
 
 /// Largest end-effector displacement of one unit move, an upper bound from the distances

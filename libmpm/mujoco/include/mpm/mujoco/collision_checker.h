@@ -32,6 +32,11 @@ class CollisionChecker : public ArmChecker {
   std::size_t dof() const override { return scene_->dof(); }
   bool isColliding(const double* q) override;
   std::array<double, 3> endEffector(const double* q) override;
+  /// Contacts between geoms that only the first `joints` joints move (or none): MuJoCo
+  /// places a body from its ancestors' joints alone, so those contacts do not depend on
+  /// the later joints' values.
+  bool isPrefixColliding(const double* q, std::size_t joints) override;
+  bool checksPrefixes() const override { return true; }
   /// Every contact at `q`, for reports (replay, diagnostics).
   std::vector<Contact> contacts(const double* q);
 
@@ -41,6 +46,9 @@ class CollisionChecker : public ArmChecker {
   void setConfiguration(const double* q);
   std::shared_ptr<const Scene> scene_;
   mjData* data_ = nullptr;
+  /// Per geom: 1 + the index of the last arm joint that moves it, 0 for static geoms.
+  std::vector<int> geom_level_;
+  std::vector<double> prefix_q_;  ///< scratch: the prefix padded with zeros
 };
 
 }  // namespace mpm::mujoco

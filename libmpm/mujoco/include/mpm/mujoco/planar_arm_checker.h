@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "mpm/lattice/arm_checker.h"
 #include "mpm/mujoco/collision_checker.h"
@@ -55,6 +56,10 @@ class PlanarArmChecker : public ArmChecker {
   double clearance(const double* q) override;
   double sweepBound(std::size_t joint) const override;
   void jointClearance(const double* q, double horizon, double* radians) override;
+  /// The pairs whose geoms only the first `joints` joints move, decided as isColliding()
+  /// decides (natively, MuJoCo within the band): CollisionChecker's answer.
+  bool isPrefixColliding(const double* q, std::size_t joints) override;
+  bool checksPrefixes() const override { return true; }
 
   /// The native answer at `q` without asking MuJoCo: kUncertain where isColliding() would.
   Verdict classify(const double* q);
@@ -86,6 +91,7 @@ class PlanarArmChecker : public ArmChecker {
   bool constant_clear_ = true;  // pairs that nothing moves apart (else q never is free)
   std::uint64_t fallbacks_ = 0;
   std::uint64_t clearance_queries_ = 0;
+  std::vector<double> prefix_q_;  // isPrefixColliding's scratch: the prefix padded with zeros
 };
 
 }  // namespace mpm::mujoco

@@ -1,0 +1,79 @@
+#pragma once
+// A cost-to-go bound for configuration goals that sees obstacles: the lattice distance of
+// the first k joints' values to the goal's, on the lattice of those k joints alone, around
+// the cells where the links those joints move collide by themselves
+// (ArmChecker::isPrefixColliding). A small pattern database, in search terms.
+//
+// Why it is admissible: every configuration of a collision-free path has first values
+// whose links do not collide, and each unit move changes one joint, so the path's first k
+// values walk the small lattice through free cells (a move of a later joint stays in its
+// cell), and the path makes at least d_k moves of those joints plus the L1 distance of
+// the others:  h(q) = d_k(q[0, k)) + sum_{i >= k} |q_i - goal_i|.
+// Why it is consistent where A* needs it: along a collision-free edge both cells are free
+// and adjacent (or one), so h changes by at most one move. A cell the goal's cannot be
+// reached from gives kUnreachable: no configuration with those first values can reach the
+// goal, which also ends a hopeless search early.
+//
+// Lazy: a breadth-first search from the goal's cell, resumed until the asked cell is
+// reached, so a query near the goal costs a few prefix checks, not the whole small lattice.
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "mpm/lattice/arm_checker.h"
+#include "mpm/lattice/lattice.h"
+
+namespace mpm {
+
+class PrefixDistance {
+ public:
+  static constexpr int kUnreachable = std::numeric_limits<int>::max();
+
+  /// Throws std::invalid_argument if `joints` is 0 or more than the lattice's, or `goal`
+  /// is not on the lattice. The checker must outlive this object.
+  PrefixDistance(const Lattice& lattice, ArmChecker& checker, const LatticeConfig& goal,
+                 std::size_t joints);
+
+  /// At least how many moves of the first joints() joints every collision-free path from
+  /// `config` (dof() values, only the first joints() read) to the goal makes;
+  /// kUnreachable if there is no such path.
+  int distance(const int* config);
+
+  std::size_t joints() const { return joints_; }
+  std::size_t cells() const { return dist_.size(); }
+  /// Cells whose prefix was checked so far.
+  std::uint64_t prefixChecks() const { return prefix_checks_; }
+  std::size_t bytes() const {
+    return dist_.capacity() * sizeof(int) + queue_.capacity() * sizeof(std::uint32_t);
+  }
+
+  /// The most leading joints, at most dof - 1, whose lattice has at most `max_cells`
+  /// cells; 0 if not even the first one's does.
+  static std::size_t jointsFor(const Lattice& lattice, std::size_t max_cells);
+
+ private:
+  static constexpr int kUnseen = -1;
+  static constexpr int kBlocked = -2;
+  std::uint32_t cellOf(const int* config) const;
+  /// Sets config_'s first joints to `cell`'s values.
+  void loadCell(std::uint32_t cell);
+  void discover(std::uint32_t cell, int distance);
+  void expandNext();
+
+  const Lattice& lattice_;
+  ArmChecker& checker_;
+  std::size_t joints_;
+  std::vector<std::uint32_t> stride_;
+  std::vector<int> dist_;  ///< per cell: kUnseen, kBlocked or its distance
+  std::vector<std::uint32_t> queue_;
+  std::size_t head_ = 0;
+  bool started_ = false;
+  std::uint32_t goal_cell_ = 0;
+  std::vector<int> config_;
+  std::vector<double> q_;
+  std::uint64_t prefix_checks_ = 0;
+};
+
+}  // namespace mpm

@@ -1,0 +1,159 @@
+// The prefix-distance heuristic: admissible against an exact backward Dijkstra, consistent
+// on every collision-free edge, never more expansions than the L1 heuristic for the same
+// optimal cost, and "no path" at once when the first links are walled off.
+
+#include "mpm/lattice/prefix_distance.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "brute_force.h"
+#include "mpm/lattice/lattice_planner.h"
+#include "mpm/lattice/lattice_problem.h"
+#include "toy_arm.h"
+
+namespace mpm {
+namespace {
+
+using test::randomFree;
+using test::ToyArm;
+
+std::vector<JointRange> ranges(int n) {
+  std::vector<JointRange> r{{"j1", true, 0, 0}};
+  for (int i = 1; i < n; ++i) r.push_back({"j" + std::to_string(i + 1), false, -M_PI, M_PI});
+  return r;
+}
+
+/// Exact cost to go of every configuration (unit moves, vertex and move checks as the
+/// problem's), by Dijkstra backwards from the goal: the same graph, undirected.
+std::vector<double> exactCostToGo(const Lattice& lattice, LatticeProblem& problem,
+                                  const LatticeConfig& goal, std::vector<LatticeConfig>& configs) {
+  // Index every configuration.
+  configs.clear();
+  LatticeConfig c(lattice.dof());
+  std::function<void(std::size_t)> enumerate = [&](std::size_t i) {
+    if (i == lattice.dof()) {
+      configs.push_back(c);
+      return;
+    }
+    for (int v = lattice.minIndex(i); v <= lattice.maxIndex(i); ++v) {
+      c[i] = v;
+      enumerate(i + 1);
+    }
+  };
+  enumerate(0);
+  std::map<LatticeConfig, std::size_t> index;
+  for (std::size_t i = 0; i < configs.size(); ++i) index[configs[i]] = i;
+  std::vector<double> dist(configs.size(), std::numeric_limits<double>::infinity());
+  // Unit costs: breadth first.
+  std::vector<std::size_t> queue{index.at(goal)};
+  dist[queue[0]] = 0.0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    LatticeConfig from = configs[queue[head]];
+    for (int a = 0; a < lattice.numActions(); ++a) {
+      LatticeConfig to = from;
+      if (!lattice.applyAction(to.data(), a)) continue;
+      const std::size_t t = index.at(to);
+      if (dist[t] < std::numeric_limits<double>::infinity()) continue;
+      if (!problem.isFree(to) || !problem.isMoveFree(from.data(), a)) continue;
+      dist[t] = dist[queue[head]] + 1.0;
+      queue.push_back(t);
+    }
+  }
+  return dist;
+}
+
+TEST(PrefixDistance, IsAdmissibleAndConsistentOnWholeLattices) {
+  std::mt19937 rng(21);
+  for (int links : {2, 3}) {
+    const int units = links == 2 ? 32 : 16;
+    const Lattice lattice(units, ranges(links));
+    for (int trial = 0; trial < 4; ++trial) {
+      ToyArm arm(std::vector<double>(links, 2.0 / links),
+                 ToyArm::randomDiscs(rng, 6, 2.2, 0.15, 0.4));
+      const LatticeConfig goal = randomFree(rng, lattice, arm);
+      LatticeProblem problem(lattice, arm, ConfigurationGoal{goal}, {},
+                             maxEndEffectorStep(arm.reachFromJoint(), lattice.delta()));
+      ASSERT_NE(problem.prefixDistance(), nullptr);
+      EXPECT_EQ(problem.prefixDistance()->joints(), static_cast<std::size_t>(links - 1));
+      std::vector<LatticeConfig> configs;
+      const std::vector<double> exact = exactCostToGo(lattice, problem, goal, configs);
+      int finite = 0, tighter = 0;
+      for (std::size_t i = 0; i < configs.size(); ++i) {
+        if (!problem.isFree(configs[i])) continue;
+        const StateKey s = problem.startKey(configs[i]);
+        const double h = problem.heuristic(s);
+        EXPECT_LE(h, exact[i]) << "inadmissible";
+        if (h < std::numeric_limits<double>::infinity()) ++finite;
+        if (h > lattice.distance(configs[i], goal)) ++tighter;
+        // Consistent along every collision-free move.
+        for (int a = 0; a < lattice.numActions(); ++a) {
+          LatticeConfig to = configs[i];
+          if (!lattice.applyAction(to.data(), a)) continue;
+          if (!problem.isFree(to) || !problem.isMoveFree(configs[i].data(), a)) continue;
+          EXPECT_LE(h, 1.0 + problem.heuristic(problem.startKey(to)));
+        }
+      }
+      EXPECT_GT(finite, 0);
+      RecordProperty("tighter_" + std::to_string(links) + "_" + std::to_string(trial), tighter);
+    }
+  }
+}
+
+TEST(PrefixDistance, SameCostsFewerExpansionsThanL1) {
+  std::mt19937 rng(8);
+  const Lattice lattice(64, ranges(3));
+  int fewer = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    ToyArm arm({0.7, 0.7, 0.6}, ToyArm::randomDiscs(rng, 7, 2.1, 0.15, 0.35));
+    const LatticeTask task{randomFree(rng, lattice, arm),
+                           ConfigurationGoal{randomFree(rng, lattice, arm)}};
+    const ArmReach reach{arm.reachFromJoint(), {0, 0}};
+    LatticePlannerOptions with, without;
+    without.problem.prefix_heuristic = false;
+    const LatticePlan a = planOnLattice(lattice, arm, reach, task, with);
+    const LatticePlan b = planOnLattice(lattice, arm, reach, task, without);
+    ASSERT_EQ(a.search.status, b.search.status);
+    if (a.search.status != SearchStatus::kSolved) continue;
+    EXPECT_DOUBLE_EQ(a.search.cost, b.search.cost);
+    EXPECT_LE(a.search.stats.expansions, b.search.stats.expansions);
+    fewer += a.search.stats.expansions < b.search.stats.expansions;
+  }
+  EXPECT_GT(fewer, 0) << "the obstacles never mattered to the first links: a useless test";
+}
+
+TEST(PrefixDistance, WalledOffFirstLinkEndsTheSearchAtOnce) {
+  // Two discs across the first link's circle cut joint 0's range in two: a goal on the
+  // other side is unreachable, which the L1 heuristic would only learn by exhausting the
+  // lattice.
+  const Lattice lattice(64, ranges(2));
+  ToyArm arm({1.0, 1.0}, {{0.0, 0.6, 0.2}, {0.0, -0.6, 0.2}});
+  const ArmReach reach{arm.reachFromJoint(), {0, 0}};
+  const LatticeTask task{{0, 0}, ConfigurationGoal{{-32, 0}}};  // pointing right, then left
+  LatticePlannerOptions with, without;
+  without.problem.prefix_heuristic = false;
+  const LatticePlan a = planOnLattice(lattice, arm, reach, task, with);
+  const LatticePlan b = planOnLattice(lattice, arm, reach, task, without);
+  EXPECT_EQ(a.search.status, SearchStatus::kNoPath);
+  EXPECT_EQ(b.search.status, SearchStatus::kNoPath);
+  EXPECT_EQ(a.search.stats.expansions, 1u);
+  EXPECT_GT(b.search.stats.expansions, 1000u);
+}
+
+TEST(PrefixDistance, RejectsMisuse) {
+  const Lattice lattice(16, ranges(3));
+  ToyArm arm({0.7, 0.7, 0.6}, {});
+  EXPECT_THROW(PrefixDistance(lattice, arm, {0, 0, 0}, 0), std::invalid_argument);
+  EXPECT_THROW(PrefixDistance(lattice, arm, {0, 0, 0}, 4), std::invalid_argument);
+  EXPECT_THROW(PrefixDistance(lattice, arm, {0, 99, 0}, 2), std::invalid_argument);
+  EXPECT_EQ(PrefixDistance::jointsFor(lattice, 16), 1u);
+  EXPECT_EQ(PrefixDistance::jointsFor(lattice, 16 * 17), 2u);
+  EXPECT_EQ(PrefixDistance::jointsFor(lattice, 1 << 30), 2u) << "never the whole arm";
+  EXPECT_EQ(PrefixDistance::jointsFor(lattice, 8), 0u);
+}
+
+}  // namespace
+}  // namespace mpm
