@@ -6,7 +6,9 @@ add_executable(mujoco_tests
   planning_test.cpp
   scene_test.cpp)
 target_include_directories(mujoco_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_compile_definitions(mujoco_tests PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}")
-target_link_libraries(mujoco_tests PRIVATE mpm::mujoco mujoco::mujoco Threads::Threads
+# The paper's task files live in the shared folder beside the checkout, when it is there.
+target_compile_definitions(mujoco_tests PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}"
+  MPM_PAPER_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/paper-data")
+target_link_libraries(mujoco_tests PRIVATE mpm::mujoco mpm::tasks mujoco::mujoco Threads::Threads
   GTest::gtest_main mpm_warnings)
 gtest_discover_tests(mujoco_tests)

@@ -1,8 +1,10 @@
 // The native planar checker against MuJoCo itself: the same answer on every configuration
 // (random ones, lattice ones, and ones bisected to within 1e-13 of a contact boundary,
-// then stepped away from it at growing distances), on every shipped capsule scene and on
-// random inline worlds that use every feature the checker models; the same end effector;
-// clearances that are true lower bounds; and identical plans.
+// then stepped away from it at growing distances), on every shipped capsule and cylinder
+// scene and on random inline worlds that use every feature the checker models; the same
+// end effector; clearances that are true lower bounds; identical plans; and, for the
+// cylinder pairs MuJoCo tests with libccd, MuJoCo's boundary within its tolerance of the
+// exact geometry's.
 //
 // Counts scale with the environment variable MPM_EQUALITY_SCALE (default 1); a one-off
 // run with e.g. MPM_EQUALITY_SCALE=10 checks millions of configurations.
@@ -11,10 +13,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <random>
@@ -27,6 +31,7 @@
 #include "mpm/lattice/lattice_problem.h"
 #include "mpm/mujoco/arm_checker_factory.h"
 #include "mpm/mujoco/collision_checker.h"
+#include "mpm/tasks/task_set.h"
 #include "mujoco_fixture.h"
 
 namespace mpm::mujoco {
@@ -147,7 +152,9 @@ TEST_P(ShippedScenes, SameAnswersAsMujoco) {
   CollisionChecker mujoco(scene);
   std::mt19937 rng(std::hash<std::string>{}(GetParam().robot + GetParam().map) & 0xffffff);
   Tally random, lattice, boundary;
-  const int n = scaled(100000);
+  // MuJoCo's cylinders are slow (libccd): half as many of each, 100,000 in all.
+  const bool cylinders = GetParam().robot.find("cylinder") != std::string::npos;
+  const int n = scaled(cylinders ? 50000 : 100000);
   for (int i = 0; i < n; ++i) {
     compareAt(native, mujoco, randomConfiguration(rng, *scene), random);
     compareAt(native, mujoco, randomConfiguration(rng, *scene, true), lattice);
@@ -193,6 +200,84 @@ std::vector<ShippedCase> shippedCases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Capsules, ShippedScenes, ::testing::ValuesIn(shippedCases()),
+                         [](const auto& p) { return p.param.robot + "_" + p.param.map; });
+
+const char* const kCylinderRobots[] = {"arm2_cylinder", "arm3_cylinder", "arm3_cylinder_paper",
+                                       "arm4_cylinder"};
+
+std::vector<ShippedCase> cylinderCases() {
+  std::vector<ShippedCase> cases;
+  for (const ShippedCase& c : shippedCases()) {
+    if (c.robot != "arm2") continue;
+    for (const char* robot : kCylinderRobots) cases.push_back({robot, c.map});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cylinders, ShippedScenes, ::testing::ValuesIn(cylinderCases()),
+                         [](const auto& p) { return p.param.robot + "_" + p.param.map; });
+
+// ---------------------------------------------------------------------------------------
+// Where MuJoCo's libccd answer for cylinders parts from the exact geometry: configurations
+// bisected to MuJoCo's boundary (1e-14 apart), where the exact distance is measured. On its
+// free side no pair is deeper than opt.mpr_tolerance; on its colliding side no pair is
+// apart by more than sqrt(DBL_EPSILON) / (sum of inradii) (primitive_contacts.h), and the
+// native checker's band covers both.
+
+class CylinderBoundaries : public test::MujocoTest,
+                           public ::testing::WithParamInterface<ShippedCase> {};
+
+TEST_P(CylinderBoundaries, MujocoPartsFromTheGeometryOnlyWithinItsTolerance) {
+  const auto scene = shippedScene(GetParam().robot, GetParam().map);
+  PlanarArmChecker native(scene);
+  CollisionChecker mujoco(scene);
+  const double mpr_tolerance = scene->model().opt.mpr_tolerance;
+  // The smallest inradius sum of the cylinder pairs here: two links of radius 0.05.
+  const double apart_limit = std::sqrt(std::numeric_limits<double>::epsilon()) / 0.1;
+  ASSERT_GT(native.band(), mpr_tolerance);
+  ASSERT_GT(native.band(), apart_limit);
+  std::mt19937 rng(31);
+  double deepest_free = 0.0, farthest_colliding = 0.0;  // over MuJoCo's answers
+  int found = 0;
+  for (int tries = 0; found < scaled(400) && tries < 100 * scaled(400); ++tries) {
+    const auto a = randomConfiguration(rng, *scene, tries % 2 == 1);
+    const auto b = randomConfiguration(rng, *scene, tries % 2 == 1);
+    const bool ca = mujoco.isColliding(a.data());
+    if (ca == mujoco.isColliding(b.data())) continue;
+    ++found;
+    auto at = [&](double t) {
+      std::vector<double> q(a.size());
+      for (std::size_t i = 0; i < q.size(); ++i) q[i] = a[i] + t * (b[i] - a[i]);
+      return q;
+    };
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 50; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (mujoco.isColliding(at(mid).data()) == ca ? lo : hi) = mid;
+    }
+    const auto free_q = at(ca ? hi : lo), colliding_q = at(ca ? lo : hi);
+    ASSERT_FALSE(mujoco.isColliding(free_q.data()));
+    ASSERT_TRUE(mujoco.isColliding(colliding_q.data()));
+    deepest_free = std::min(deepest_free, native.distance(free_q.data()));
+    farthest_colliding = std::max(farthest_colliding, native.distance(colliding_q.data()));
+  }
+  EXPECT_EQ(found, scaled(400));
+  EXPECT_GE(deepest_free, -mpr_tolerance - 1e-12);
+  EXPECT_LE(farthest_colliding, apart_limit + 1e-12);
+  RecordProperty("deepest_free", std::to_string(deepest_free));
+  RecordProperty("farthest_colliding", std::to_string(farthest_colliding));
+  std::printf(
+      "%s on %s: %d boundary points; MuJoCo free down to %.3g deep, colliding up to %.3g "
+      "apart; band %.3g\n",
+      GetParam().robot.c_str(), GetParam().map.c_str(), found, -deepest_free, farthest_colliding,
+      native.band());
+}
+
+INSTANTIATE_TEST_SUITE_P(Cylinders, CylinderBoundaries,
+                         ::testing::Values(ShippedCase{"arm2_cylinder", "experiment_first"},
+                                           ShippedCase{"arm3_cylinder_paper", "experiment"},
+                                           ShippedCase{"arm4_cylinder", "table"},
+                                           ShippedCase{"arm4_cylinder", "random_balls"}),
                          [](const auto& p) { return p.param.robot + "_" + p.param.map; });
 
 // ---------------------------------------------------------------------------------------
@@ -369,11 +454,76 @@ TEST_F(PlanarArmCheckerTest, TheFactoryPicksTheNativeCheckerForCapsuleArms) {
   }
 }
 
-TEST_F(PlanarArmCheckerTest, RejectsCylinderLinks) {
-  for (const char* robot : {"arm2_cylinder", "arm3_cylinder", "arm4_cylinder"}) {
-    const auto scene = shippedScene(robot, "experiment_first");
-    EXPECT_TRUE(contains(reason(scene), "cylinder")) << robot;
+TEST_F(PlanarArmCheckerTest, TheFactoryPicksTheNativeCheckerForCylinderArms) {
+  for (const ShippedCase& c : cylinderCases()) {
+    const auto checker = makeArmChecker(shippedScene(c.robot, c.map));
+    EXPECT_NE(dynamic_cast<PlanarArmChecker*>(checker.get()), nullptr) << c.robot << " " << c.map;
   }
+}
+
+// Cylinder pairs the exact 2D reductions do not cover, or that MuJoCo tests with libccd
+// against a capsule, an ellipsoid, a mesh: the whole scene falls back to MuJoCo.
+TEST_F(PlanarArmCheckerTest, RejectsCylinderPairsItDoesNotReduce) {
+  auto arm = [](const std::string& obstacles) {
+    return test::planarArm(3, 0.5, obstacles, "cylinder");
+  };
+  const std::string low_box =
+      "<geom name=\"low\" type=\"box\" size=\"0.2 0.2 0.12\" pos=\"1 0.5 0\"/>";
+  const std::string tilted_box =
+      "<geom name=\"tilted\" type=\"box\" size=\"0.2 0.2 0.3\" pos=\"1 0.5 0\" euler=\"0.3 0 0\"/>";
+  const std::string pole =
+      "<geom name=\"pole\" type=\"capsule\" size=\"0.05\" fromto=\"1 0.5 -0.3 1 0.5 0.3\"/>";
+  const std::string egg =
+      "<geom name=\"egg\" type=\"ellipsoid\" size=\"0.1 0.2 0.3\" pos=\"1 0.5 0\"/>";
+  EXPECT_TRUE(contains(reason(inline_(arm(low_box))), "span"));
+  EXPECT_TRUE(contains(reason(inline_(arm(tilted_box))), "tilted"));
+  EXPECT_TRUE(contains(reason(inline_(arm(pole))), "pole"));
+  EXPECT_TRUE(contains(reason(inline_(arm(egg))), "libccd"));
+  // A link tilted out of the plane, against a box and against the other links.
+  std::string tilted_link = arm(test::box("crate", 1.5, 0.5, 0.2, 0.2));
+  tilted_link.replace(tilted_link.find("fromto=\"0 0 0 "), 15, "fromto=\"0 0 0.05 ");
+  EXPECT_TRUE(contains(reason(inline_(tilted_link)), "link1_geom"));
+  // Links at different heights: the sections no longer decide.
+  std::string stepped = arm("");
+  stepped.replace(stepped.find("pos=\"0.5 0 0\""), 13, "pos=\"0.5 0 0.01\"");
+  EXPECT_TRUE(contains(reason(inline_(stepped)), "cylinder"));
+}
+
+// The cylinder pairs it does reduce, each decided natively away from touching: a ball
+// (3D), a box rotated about z (2D), the third link against the first (2D), a tilted plane.
+TEST_F(PlanarArmCheckerTest, DecidesCylinderPairsNatively) {
+  const std::string xml = test::planarArm(
+      3, 0.66,
+      test::sphere("ball", 1.2, 0.5, 0.2) +
+          "<geom name=\"crate\" type=\"box\" size=\"0.2 0.1 0.3\" pos=\"-1 -0.5 0\" "
+          "euler=\"0 0 -23\"/><geom name=\"slope\" type=\"plane\" size=\"3 3 0.1\" "
+          "pos=\"0 0 0\" euler=\"1.7 0 0\"/>",
+      "cylinder");
+  const auto scene = inline_(xml);
+  std::string why;
+  ASSERT_TRUE(PlanarArmChecker::supports(*scene, &why)) << why;
+  PlanarArmChecker native(scene);
+  CollisionChecker mujoco(scene);
+  // Straight out along x: clear of everything (the plane rises towards +y, by 0.03 a metre;
+  // planarArm's angles are in degrees).
+  const double straight[3] = {0.0, 0.0, 0.0};
+  // Folded back on itself: link 3 overlaps link 1.
+  const double folded[3] = {0.0, M_PI, M_PI};
+  // Links 2 and 3 through the ball (y below 1.03: above the plane); link 2 into the crate;
+  // along +y into the slope (at y = 1.98 the axis is 0.1 - 0.059 above it, less than 0.05).
+  const double into_ball[3] = {0.0, 0.9, 0.0};
+  const double into_crate[3] = {0.45 - M_PI, 0.0, 0.0};
+  const double up_slope[3] = {M_PI / 2, 0.0, 0.0};
+  for (const double* q : {straight, folded, into_ball, into_crate, up_slope}) {
+    const bool expected = mujoco.isColliding(q);
+    EXPECT_EQ(native.classify(q), expected ? Verdict::kColliding : Verdict::kFree)
+        << q[0] << " " << q[1] << " " << q[2];
+  }
+  EXPECT_FALSE(mujoco.isColliding(straight));
+  EXPECT_TRUE(mujoco.isColliding(folded));
+  EXPECT_TRUE(mujoco.isColliding(into_ball));
+  EXPECT_TRUE(mujoco.isColliding(into_crate));
+  EXPECT_TRUE(mujoco.isColliding(up_slope));
 }
 
 TEST_F(PlanarArmCheckerTest, RejectsATiltedHinge) {
@@ -514,6 +664,13 @@ TEST_P(ClearanceBounds, AreTrueLowerBounds) {
   EXPECT_GT(certified, 50);
 }
 
+INSTANTIATE_TEST_SUITE_P(Cylinders, ClearanceBounds,
+                         ::testing::Values(ShippedCase{"arm2_cylinder", "experiment_first"},
+                                           ShippedCase{"arm3_cylinder_paper", "experiment"},
+                                           ShippedCase{"arm3_cylinder", "random_boxes"},
+                                           ShippedCase{"arm4_cylinder", "table"}),
+                         [](const auto& p) { return p.param.robot + "_" + p.param.map; });
+
 INSTANTIATE_TEST_SUITE_P(Capsules, ClearanceBounds,
                          ::testing::Values(ShippedCase{"arm2", "experiment"},
                                            ShippedCase{"arm3", "random_boxes"},
@@ -639,6 +796,14 @@ INSTANTIATE_TEST_SUITE_P(Capsules, SamePlans,
                                   std::to_string(p.param.units);
                          });
 
+INSTANTIATE_TEST_SUITE_P(Cylinders, SamePlans,
+                         ::testing::Values(PlanCase{"arm2_cylinder", "experiment_first", 128, 6},
+                                           PlanCase{"arm3_cylinder_paper", "experiment", 32, 4}),
+                         [](const auto& p) {
+                           return p.param.robot + "_" + p.param.map + "_" +
+                                  std::to_string(p.param.units);
+                         });
+
 // The paper's task on the default scene at full resolution.
 TEST_F(PlanarArmCheckerTest, SamePlanAsMujocoOnTheDefaultTask) {
   const auto scene = Scene::load(SceneSource::fromFile(kScenes + "/default.xml"));
@@ -662,6 +827,56 @@ TEST_F(PlanarArmCheckerTest, SamePlanAsMujocoOnTheDefaultTask) {
   }
 }
 
+// The paper's own tasks on the cylinder arms and the map they were made on (from the shared
+// folder beside the checkout, or MPM_PAPER_DATA_DIR; skipped without it): A* finds the same plans
+// with either checker, at 8 checks a step and at 1 (the paper's).
+struct PaperCase {
+  std::string robot, file;
+  std::vector<std::size_t> tasks;  // indices into the file (quick ones: MuJoCo is slow)
+};
+
+class PaperTasks : public test::MujocoTest, public ::testing::WithParamInterface<PaperCase> {};
+
+TEST_P(PaperTasks, SamePlansAsMujoco) {
+  const char* dir = std::getenv("MPM_PAPER_DATA_DIR");  // else the shared folder beside
+  const std::string path = std::string(dir ? dir : MPM_PAPER_DATA_DIR) + "/" + GetParam().file;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+  const TaskSet set = importPaperTasks(path, false);
+  const auto scene = shippedScene(GetParam().robot, "experiment_first");
+  PlanarArmChecker native(scene);
+  CollisionChecker mujoco(scene);
+  const Lattice lattice(Lattice::kDefaultUnits, scene->jointRanges());
+  int solved = 0;
+  for (std::size_t index : GetParam().tasks) {
+    ASSERT_LT(index, set.tasks.size());
+    const LatticeTask& task = set.tasks[index].task;
+    for (int checks : {8, 1}) {
+      LatticePlannerOptions options;
+      options.problem.checks_per_step = checks;
+      const LatticePlan expected = planOnLattice(lattice, mujoco, scene->reach(), task, options);
+      const LatticePlan plan = planOnLattice(lattice, native, scene->reach(), task, options);
+      SCOPED_TRACE("task " + std::to_string(index) + ", " + std::to_string(checks) + " checks");
+      EXPECT_EQ(plan.search.status, expected.search.status);
+      EXPECT_EQ(plan.search.cost, expected.search.cost);
+      EXPECT_EQ(plan.path, expected.path);
+      EXPECT_EQ(plan.search.stats.expansions, expected.search.stats.expansions);
+      solved += expected.search.status == SearchStatus::kSolved;
+    }
+  }
+  EXPECT_GT(solved, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cylinders, PaperTasks,
+    ::testing::Values(PaperCase{"arm2_cylinder", "4_hard.scen", {0}},
+                      PaperCase{"arm2_cylinder", "4_2-dof_pos_hard.scen", {0}},
+                      PaperCase{"arm3_cylinder_paper", "3-dof_hard.scen", {6, 21, 29}}),
+    [](const auto& p) {
+      std::string name = p.param.robot + "_" + p.param.file;
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
+
 // ---------------------------------------------------------------------------------------
 // Not a test (disabled, no thresholds): the time of single checks, for docs/PERFORMANCE.md.
 //   ./build/bin/mujoco_tests --gtest_also_run_disabled_tests --gtest_filter='*CheckTiming*'
@@ -681,8 +896,11 @@ double nanosecondsPerCall(const std::vector<std::vector<double>>& qs,
 }
 
 TEST_F(PlanarArmCheckerTest, DISABLED_CheckTiming) {
-  for (const char* robot : {"arm2", "arm3", "arm4"}) {
-    const auto scene = shippedScene(robot, "experiment");
+  for (const char* robot :
+       {"arm2", "arm3", "arm4", "arm2_cylinder", "arm3_cylinder_paper", "arm4_cylinder"}) {
+    const bool cylinder = std::string(robot).find("cylinder") != std::string::npos;
+    const char* map = cylinder ? "experiment_first" : "experiment";
+    const auto scene = shippedScene(robot, map);
     PlanarArmChecker native(scene);
     CollisionChecker mujoco(scene);
     std::mt19937 rng(99);
@@ -711,9 +929,9 @@ TEST_F(PlanarArmCheckerTest, DISABLED_CheckTiming) {
       const double clear = nanosecondsPerCall(
           *set, [&](const double* c) { native.jointClearance(c, 2 * delta, radians.data()); });
       std::printf(
-          "%s on experiment, %s configurations: MuJoCo %.0f ns, native %.0f ns (%.1fx), "
+          "%s on %s, %s configurations: MuJoCo %.0f ns, native %.0f ns (%.1fx), "
           "jointClearance %.0f ns\n",
-          robot, name, mj, nat, mj / nat, clear);
+          robot, map, name, mj, nat, mj / nat, clear);
     }
     EXPECT_GE(sink, 0);
   }

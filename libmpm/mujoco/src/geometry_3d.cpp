@@ -1,5 +1,6 @@
 #include "geometry_3d.h"
 
+#include <limits>
 #include <utility>
 
 namespace mpm::mujoco::geometry {
@@ -79,6 +80,44 @@ double segmentBoxDistance2(Vec3 c, Vec3 h, Vec3 size) {
     best = std::min(best, norm2(a + t * b));
   }
   return best;
+}
+
+namespace {
+
+// How far the rectangle reaches along the unit direction (nx, ny) from its centre.
+double reachAlong(const Rectangle& r, double nx, double ny) {
+  return r.hu * std::abs(r.ux * nx + r.uy * ny) + r.hv * std::abs(r.ux * ny - r.uy * nx);
+}
+
+// The largest gap between the projections of a and b on a's two edge normals.
+double separation(const Rectangle& a, const Rectangle& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double gap_u = std::abs(dx * a.ux + dy * a.uy) - a.hu - reachAlong(b, a.ux, a.uy);
+  const double gap_v = std::abs(dy * a.ux - dx * a.uy) - a.hv - reachAlong(b, -a.uy, a.ux);
+  return std::max(gap_u, gap_v);
+}
+
+// Squared distance from b's corners to a (the corners in a's frame, clamped to a).
+double cornerDistance2(const Rectangle& a, const Rectangle& b) {
+  double best = std::numeric_limits<double>::infinity();
+  for (double su : {-1.0, 1.0}) {
+    for (double sv : {-1.0, 1.0}) {
+      const double px = b.x + su * b.hu * b.ux - sv * b.hv * b.uy - a.x;
+      const double py = b.y + su * b.hu * b.uy + sv * b.hv * b.ux - a.y;
+      const double u = px * a.ux + py * a.uy, v = py * a.ux - px * a.uy;
+      const double du = std::max(std::abs(u) - a.hu, 0.0), dv = std::max(std::abs(v) - a.hv, 0.0);
+      best = std::min(best, du * du + dv * dv);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double rectangleDistance(const Rectangle& a, const Rectangle& b) {
+  const double sat = std::max(separation(a, b), separation(b, a));
+  if (sat <= 0.0) return sat;
+  return std::sqrt(std::min(cornerDistance2(a, b), cornerDistance2(b, a)));
 }
 
 }  // namespace mpm::mujoco::geometry

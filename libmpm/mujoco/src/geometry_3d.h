@@ -80,4 +80,40 @@ inline bool segmentMeetsBox(Vec3 c, Vec3 h, Vec3 size, double grow) {
   return true;
 }
 
+/// Signed distance from `p` to the solid cylinder of centre c, unit axis `axis`, half
+/// length `half` and radius `radius`: the distance outside, minus the depth inside.
+inline double pointCylinderDistance(Vec3 p, Vec3 c, Vec3 axis, double half, double radius) {
+  const Vec3 d = p - c;
+  const double along = dot(d, axis);
+  const double radial = std::sqrt(std::max(norm2(d) - along * along, 0.0)) - radius;
+  const double axial = std::abs(along) - half;
+  if (radial <= 0.0 && axial <= 0.0) return std::max(radial, axial);
+  return std::hypot(std::max(radial, 0.0), std::max(axial, 0.0));
+}
+
+/// Signed distance from the plane through p with unit normal `normal` to the solid
+/// cylinder: the height of its lowest point.
+inline double planeCylinderDistance(Vec3 p, Vec3 normal, Vec3 c, Vec3 axis, double half,
+                                    double radius) {
+  const double along = dot(normal, axis);
+  return dot(c - p, normal) - half * std::abs(along) -
+         radius * std::sqrt(std::max(1.0 - along * along, 0.0));
+}
+
+/// A rectangle in the xy plane: centre, unit direction u of its first side (v = u turned by
+/// 90 degrees), half extents along u and v.
+struct Rectangle {
+  double x = 0.0, y = 0.0;
+  double ux = 1.0, uy = 0.0;
+  double hu = 0.0, hv = 0.0;
+};
+
+/// Signed distance between two rectangles: their distance when apart, minus the
+/// penetration depth (the shortest translation that parts them) when they overlap. Convex
+/// polygons are apart iff some edge normal separates them, and when they overlap the
+/// shortest parting translation is along an edge normal, so the four edge normals decide
+/// the sign and the depth; the distance of apart rectangles is that of a corner of one
+/// to the other.
+double rectangleDistance(const Rectangle& a, const Rectangle& b);
+
 }  // namespace mpm::mujoco::geometry

@@ -41,10 +41,26 @@ Vec3 rotate(double c, double s, Vec3 v) { return {c * v.x - s * v.y, s * v.x + c
 
 double planarNorm(const double* p) { return std::hypot(p[0], p[1]); }
 
-bool isZRotation(const double* mat) {
+// Whether the frame is rotated about z only (or, if `flipped_ok`, also turned upside down).
+bool isZRotation(const double* mat, bool flipped_ok = false) {
   return std::abs(mat[2]) <= kPlanarTolerance && std::abs(mat[5]) <= kPlanarTolerance &&
          std::abs(mat[6]) <= kPlanarTolerance && std::abs(mat[7]) <= kPlanarTolerance &&
-         mat[8] >= 1.0 - kPlanarTolerance;
+         (flipped_ok ? std::abs(mat[8]) : mat[8]) >= 1.0 - kPlanarTolerance;
+}
+
+// The radius of the largest ball inside a geom of a type MuJoCo collides through libccd.
+double inradius(int type, const double* size) {
+  switch (type) {
+    case mjGEOM_SPHERE:
+    case mjGEOM_CAPSULE:
+      return size[0];
+    case mjGEOM_CYLINDER:
+      return std::min(size[0], size[1]);
+    case mjGEOM_BOX:
+      return std::min({size[0], size[1], size[2]});
+    default:
+      return 0.0;
+  }
 }
 
 const char* typeName(int type) {
@@ -120,10 +136,14 @@ struct PlanarArmChecker::Model {
   enum class Kind : std::uint8_t {  // cheapest test first
     kSphereSphere,
     kSphereCapsule,
+    kSphereCylinder,
     kPlaneSphere,
     kPlaneCapsule,
+    kPlaneCylinder,
     kCapsuleCapsule,
+    kCylinderCylinder,
     kSphereBox,
+    kCylinderBox,
     kCapsuleBox
   };
   struct Geom {
@@ -136,8 +156,9 @@ struct PlanarArmChecker::Model {
     double mat[9];
     double size[3];
     double rbound;
-    std::uint32_t joints = 0;  // bit j: joint j moves it
-    int root_joint = -1;       // the first joint on its chain (its axis never moves)
+    geometry::Rectangle shadow;  // fixed boxes rotated about z: the outline from above
+    std::uint32_t joints = 0;    // bit j: joint j moves it
+    int root_joint = -1;         // the first joint on its chain (its axis never moves)
   };
   struct Pair {
     int a = -1, b = -1;  // MuJoCo's order: type(a) <= type(b)
@@ -355,6 +376,7 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     geom.rbound = m->geom_rbound[g];
     geom.pos = vec(d->geom_xpos + 3 * g);
     std::copy(d->geom_xmat + 9 * g, d->geom_xmat + 9 * g + 9, geom.mat);
+    geom.shadow = {geom.pos.x, geom.pos.y, geom.mat[0], geom.mat[3], geom.size[0], geom.size[1]};
     double local[9];
     mju_quat2Mat(local, m->geom_quat + 4 * g);
     geom.local_pos = vec(m->geom_pos + 3 * g);
@@ -375,6 +397,8 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     geoms.push_back(geom);
     return geom_index[g];
   };
+  // A cylinder's axis stays horizontal if it is at qpos0: moving frames turn about z.
+  auto horizontal = [&](int g) { return std::abs(d->geom_xmat[9 * g + 8]) <= kPlanarTolerance; };
   auto describe = [&](int g) {
     return "geom '" + objectName(m, mjOBJ_GEOM, g, "geom") + "' (" + typeName(m->geom_type[g]) +
            (body_index[m->geom_bodyid[g]] >= 0 ? ", moving" : ", fixed") + ")";
@@ -404,6 +428,24 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
       kind = Kind::kPlaneSphere;
     } else if (t1 == mjGEOM_PLANE && t2 == mjGEOM_CAPSULE && !moving1) {
       kind = Kind::kPlaneCapsule;
+    } else if (t1 == mjGEOM_SPHERE && t2 == mjGEOM_CYLINDER) {
+      kind = Kind::kSphereCylinder;
+    } else if (t1 == mjGEOM_PLANE && t2 == mjGEOM_CYLINDER && !moving1) {
+      kind = Kind::kPlaneCylinder;
+    } else if (t1 == mjGEOM_CYLINDER && t2 == mjGEOM_CYLINDER && horizontal(g1) && horizontal(g2) &&
+               std::abs(d->geom_xpos[3 * g1 + 2] - d->geom_xpos[3 * g2 + 2]) <= kPlanarTolerance) {
+      kind = Kind::kCylinderCylinder;
+    } else if (t1 == mjGEOM_CYLINDER && t2 == mjGEOM_BOX && !moving2 && horizontal(g1) &&
+               isZRotation(d->geom_xmat + 9 * g2, true)) {
+      kind = Kind::kCylinderBox;  // the box's height is checked below, with the band
+    } else if (t1 == mjGEOM_CYLINDER || t2 == mjGEOM_CYLINDER) {
+      return fail(why, what +
+                           " may collide: MuJoCo tests that pair with its general convex "
+                           "solver (libccd), which the planar checker replaces only for "
+                           "cylinders against spheres, planes, boxes rotated about z that span "
+                           "the cylinder's height, and cylinders whose axes lie in one "
+                           "horizontal plane (a cylinder's axis must be horizontal for the last "
+                           "two)");
     } else {
       const bool convex = !mjCOLLISIONFUNC[t1][t2] || t1 == mjGEOM_ELLIPSOID ||
                           t1 == mjGEOM_CYLINDER || t1 == mjGEOM_MESH || t2 == mjGEOM_ELLIPSOID ||
@@ -451,6 +493,24 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     const Geom& a = geoms[p.a];
     const Geom& b = geoms[p.b];
     p.tol = {(p.sorted ? kSortedBand : kBand) * extent, extent};
+    // MuJoCo 2.2.2's collision table sends these through mjc_Convex (libccd).
+    if (p.kind == Kind::kSphereCylinder || p.kind == Kind::kCylinderCylinder ||
+        p.kind == Kind::kCylinderBox) {
+      const double inner = inradius(a.type, a.size) + inradius(b.type, b.size);
+      p.tol.band = std::max(p.tol.band, contact::convexBand(m->opt.mpr_tolerance, inner));
+      tol.band = std::max(tol.band, p.tol.band);
+    }
+    if (p.kind == Kind::kCylinderBox) {
+      // The 2D reduction needs the box to reach past the cylinder above and below.
+      const double over = std::min(b.pos.z + b.size[2] - (a.pos.z + a.size[0]),
+                                   a.pos.z - a.size[0] - (b.pos.z - b.size[2]));
+      if (!(over > 2.0 * p.tol.band)) {
+        return fail(why, describe(a.id) + " and " + describe(b.id) +
+                             " may collide, and the box does not span the cylinder's height: "
+                             "the planar checker does not reproduce MuJoCo's general convex "
+                             "solver (libccd) there");
+      }
+    }
     p.sphere_filter = a.rbound > 0 && b.rbound > 0;
     p.plane_filter = a.type == mjGEOM_PLANE && b.rbound > 0;
     const double sum = a.rbound + b.rbound;
@@ -663,6 +723,21 @@ contact::Verdict PlanarArmChecker::Model::test(const Pose& pose, const Pair& pai
       v = contact::planeCapsule(ca, pose.axis[pair.a], cb, pose.axis[pair.b], b.size[1], b.size[0],
                                 pair.tol);
       break;
+    case Kind::kSphereCylinder:
+      v = contact::sphereCylinder(ca, a.size[0], cb, pose.axis[pair.b], b.size[1], b.size[0],
+                                  pair.tol);
+      break;
+    case Kind::kPlaneCylinder:
+      v = contact::planeCylinder(ca, pose.axis[pair.a], cb, pose.axis[pair.b], b.size[1], b.size[0],
+                                 pair.tol);
+      break;
+    case Kind::kCylinderCylinder:
+      v = contact::cylinderCylinder(ca, pose.axis[pair.a], a.size[1], a.size[0], cb,
+                                    pose.axis[pair.b], b.size[1], b.size[0], pair.tol);
+      break;
+    case Kind::kCylinderBox:
+      v = contact::cylinderBox(ca, pose.axis[pair.a], a.size[1], a.size[0], b.shadow, pair.tol);
+      break;
   }
   // A contact MuJoCo's filter might have dropped.
   return filter_edge && v == Verdict::kTouch ? Verdict::kUnsure : v;
@@ -702,6 +777,20 @@ double PlanarArmChecker::Model::distance(const Pose& pose, const Pair& pair, dou
       const Vec3 n = pose.axis[pair.a];
       return std::min(dot(cb + h - ca, n), dot(cb - h - ca, n)) - b.size[0];
     }
+    // The cylinder pairs' distances are exact (see primitive_contacts.h for the 2D ones).
+    case Kind::kSphereCylinder:
+      return geometry::pointCylinderDistance(ca, cb, pose.axis[pair.b], b.size[1], b.size[0]) -
+             a.size[0];
+    case Kind::kPlaneCylinder:
+      return geometry::planeCylinderDistance(ca, pose.axis[pair.a], cb, pose.axis[pair.b],
+                                             b.size[1], b.size[0]);
+    case Kind::kCylinderCylinder:
+      return geometry::rectangleDistance(
+          contact::cylinderShadow(ca, pose.axis[pair.a], a.size[1], a.size[0]),
+          contact::cylinderShadow(cb, pose.axis[pair.b], b.size[1], b.size[0]));
+    case Kind::kCylinderBox:
+      return geometry::rectangleDistance(
+          contact::cylinderShadow(ca, pose.axis[pair.a], a.size[1], a.size[0]), b.shadow);
   }
   return -kInfinity;
 }
@@ -764,6 +853,13 @@ double PlanarArmChecker::clearance(const double* q) {
     if (std::isnan(c)) return kUnknownClearance;
   }
   return c;
+}
+
+double PlanarArmChecker::distance(const double* q) {
+  computePoses(q);
+  double d = kInfinity;
+  for (const Model::Pair& p : model_->pairs) d = std::min(d, model_->distance(*pose_, p));
+  return d;
 }
 
 void PlanarArmChecker::jointClearance(const double* q, double horizon, double* radians) {

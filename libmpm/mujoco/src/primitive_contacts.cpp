@@ -377,6 +377,42 @@ Verdict capsuleBox(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 box, const
   return br.overflow() ? Verdict::kUnsure : verdict;
 }
 
+double convexBand(double mpr_tolerance, double inradius_sum) {
+  // Twice each bound: libccd's own roundings (~1e-16 of the extent) are far below either.
+  const double discovery = std::sqrt(std::numeric_limits<double>::epsilon()) / inradius_sum;
+  return 2.0 * std::max(mpr_tolerance, 0.0) + 2.0 * discovery;
+}
+
+Verdict sphereCylinder(Vec3 c1, double r1, Vec3 c2, Vec3 axis2, double half2, double r2,
+                       const Tolerance& tol) {
+  return fromGap(geometry::pointCylinderDistance(c1, c2, axis2, half2, r2) - r1, tol);
+}
+
+Verdict planeCylinder(Vec3 p, Vec3 normal, Vec3 c, Vec3 axis, double half, double r,
+                      const Tolerance& tol) {
+  return fromGap(geometry::planeCylinderDistance(p, normal, c, axis, half, r), tol);
+}
+
+geometry::Rectangle cylinderShadow(Vec3 c, Vec3 axis, double half, double r) {
+  const double length = std::hypot(axis.x, axis.y);  // 1 up to the caller's tilt tolerance
+  return {c.x, c.y, axis.x / length, axis.y / length, half, r};
+}
+
+Verdict cylinderBox(Vec3 c1, Vec3 axis1, double half1, double r1, const geometry::Rectangle& shadow,
+                    const Tolerance& tol) {
+  return fromGap(geometry::rectangleDistance(cylinderShadow(c1, axis1, half1, r1), shadow), tol);
+}
+
+Verdict cylinderCylinder(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 c2, Vec3 axis2,
+                         double half2, double r2, const Tolerance& tol) {
+  const double d = geometry::rectangleDistance(cylinderShadow(c1, axis1, half1, r1),
+                                               cylinderShadow(c2, axis2, half2, r2));
+  if (d > tol.band) return Verdict::kSeparate;
+  const double deep = tol.band + tol.band * tol.band * (1.0 / r1 + 1.0 / r2) / 4.0;
+  if (d < -deep) return Verdict::kTouch;
+  return Verdict::kUnsure;  // also NaN
+}
+
 Verdict planeSphere(Vec3 p, Vec3 normal, Vec3 c, double r, const Tolerance& tol) {
   return fromGap(dot(c - p, normal) - r, tol);
 }

@@ -8,6 +8,21 @@
 // one or two points it picks on the capsule's axis, and mjc_CapsuleCapsule switches to an
 // endpoint scheme for nearly parallel axes.
 //
+// Cylinders are the exception: MuJoCo 2.2.2 collides them with spheres, capsules, boxes
+// and cylinders through mjc_Convex, libccd's MPR (engine_collision_convex.c), whose answer
+// is the geometry's except near touching. Its portal refinement stops, reporting no
+// contact, once the support point in the portal's direction gains less than
+// opt.mpr_tolerance on the portal (it has no iteration limit: mpr_iterations bounds only
+// the depth search after a contact is decided), and the origin then lies within that much
+// of the boundary of the Minkowski difference: a missed contact is less than mpr_tolerance
+// deep. Its other decisions compare with DBL_EPSILON; the loosest, a squared cross product
+// |v0 x v1|^2 < DBL_EPSILON in portal discovery, reports a contact for a separation below
+// sqrt(DBL_EPSILON) / |v0|, where |v0| (the distance between the geoms' centres) is at
+// least the sum of their inradii near touching. So for these pairs the functions below
+// compute the exact signed distance (or, for the 2D reductions, an exact decision with
+// the distance to the boundary), and the caller's band covers those two (see
+// convexBand()). Only mjc_PlaneCylinder is analytic, and exact.
+//
 // Our positions come from our own kinematics and differ from MuJoCo's by rounding, so a
 // test answers kSeparate or kTouch only when that answer holds with `band` to spare in
 // distance, and every discrete choice MuJoCo makes close to its threshold is followed both
@@ -52,6 +67,40 @@ Verdict capsuleCapsule(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 c2, Ve
 Verdict sphereBox(Vec3 c1, double r1, Vec3 box, const double* mat, Vec3 size, const Tolerance& tol);
 Verdict capsuleBox(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 box, const double* mat,
                    Vec3 size, const Tolerance& tol);
+/// The band a pair MuJoCo collides through libccd needs (see above): `inradius_sum` is the
+/// sum of the radii of the largest balls inside the two geoms.
+double convexBand(double mpr_tolerance, double inradius_sum);
+
+// Cylinders: centre, unit axis, half length, radius.
+
+/// mjc_Convex for a sphere and a cylinder: the exact signed distance.
+Verdict sphereCylinder(Vec3 c1, double r1, Vec3 c2, Vec3 axis2, double half2, double r2,
+                       const Tolerance& tol);
+/// mjc_PlaneCylinder: the cylinder's lowest point against the plane.
+Verdict planeCylinder(Vec3 p, Vec3 normal, Vec3 c, Vec3 axis, double half, double r,
+                      const Tolerance& tol);
+/// mjc_Convex for a cylinder with a horizontal axis and a box rotated about z only whose
+/// height spans the cylinder's by more than the band above and below (the caller checks):
+/// the two solids meet iff their outlines seen from above do (a point of the cylinder is in
+/// the box iff it is in the box's vertical prism), at the same distance (moving a closest
+/// point of the cylinder to the other's height stays in the box). A translation that
+/// parts them is no shorter than the outlines' depth or the spans' excess, so a depth past
+/// the band in 2D is one in 3D. `shadow` is the box's outline.
+Verdict cylinderBox(Vec3 c1, Vec3 axis1, double half1, double r1, const geometry::Rectangle& shadow,
+                    const Tolerance& tol);
+/// mjc_Convex for two cylinders whose axes are horizontal at the same height: the solids
+/// meet iff their sections by that plane (rectangles) do. A point of both lies at no
+/// greater distance from either axis once moved to the plane (keeping x and y keeps where
+/// it projects along each axis), so the sections share it; the sections' distance is the
+/// solids' for the same reason. A depth of d in the plane is at least d - d^2 (1/r1 +
+/// 1/r2) / 4 in space: the sections at half a vertical shift tau narrow by at most
+/// tau^2 / r, so the band is required a little deeper.
+Verdict cylinderCylinder(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 c2, Vec3 axis2,
+                         double half2, double r2, const Tolerance& tol);
+
+/// The outline from above of a cylinder with a horizontal axis.
+geometry::Rectangle cylinderShadow(Vec3 c, Vec3 axis, double half, double r);
+
 Verdict planeSphere(Vec3 p, Vec3 normal, Vec3 c, double r, const Tolerance& tol);
 Verdict planeCapsule(Vec3 p, Vec3 normal, Vec3 c, Vec3 axis, double half, double r,
                      const Tolerance& tol);

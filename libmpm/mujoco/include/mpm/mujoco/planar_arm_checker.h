@@ -14,11 +14,19 @@
 // tests/mujoco/planar_arm_checker_test.cpp checks that.
 //
 // Supported (supports() says why not): hinges whose axes are world z in every configuration
-// (all moving frames rotated about z only), moving collision geoms that are spheres or
-// capsules, fixed ones that are spheres, capsules, boxes (any orientation) or planes, zero
-// contact margins, no user contact-filter callback. Cylinders collide through MuJoCo's
-// general convex solver (libccd), which cannot be reproduced exactly: cylinder arms use
-// CollisionChecker (see arm_checker_factory.h).
+// (all moving frames rotated about z only), moving collision geoms that are spheres,
+// capsules or cylinders, fixed ones that are spheres, capsules, boxes (any orientation),
+// planes or cylinders, zero contact margins, no user contact-filter callback. MuJoCo
+// collides cylinders (except with planes) through its general convex solver (libccd MPR),
+// which cannot be reproduced bit for bit, but whose answer is the geometry's except within
+// opt.mpr_tolerance of touching (primitive_contacts.h): for those pairs the checker
+// decides on the exact geometry outside a band that covers that, and asks MuJoCo inside
+// it. It covers the cylinder pairs of planar arms: cylinders against spheres and planes;
+// a cylinder with a horizontal axis against a box rotated about z that spans its height,
+// and against another such cylinder at the same height (both exactly reduced to
+// rectangles in the plane). Others (a cylinder against a capsule, a tilted box, a tilted
+// cylinder; ellipsoids, meshes) are not supported: the scene uses CollisionChecker (see
+// arm_checker_factory.h).
 //
 // It also bounds distances to contact (clearance(), jointClearance()): exact distances
 // between the pairs' geometries, less the same band. One instance per thread.
@@ -59,14 +67,21 @@ class PlanarArmChecker : public ArmChecker {
   /// The native answer at `q` without asking MuJoCo: kUncertain where isColliding() would.
   Verdict classify(const double* q);
 
+  /// The smallest signed distance between the pairs' geometries at `q`, without the band:
+  /// exact up to rounding where apart; in penetration minus the depth for sphere, capsule
+  /// and sphere-cylinder pairs (for two cylinders, of their sections), only a sign for
+  /// the others.
+  double distance(const double* q);
+
   /// How many isColliding() calls were answered by MuJoCo.
   std::uint64_t fallbacks() const { return fallbacks_; }
   /// Calls of clearance() and jointClearance() that computed distances (not memoised).
   std::uint64_t clearanceQueries() const { return clearance_queries_; }
   /// The largest band, in metres: answers this close to touching are left to MuJoCo, and
-  /// clearances are this much smaller than the distances. It is that wide (1e-6 of the
-  /// model's extent) only for pairs MuJoCo's single-precision broadphase finds (links with
-  /// links, or with fixed bodies other than the world); world obstacles use 1e-11 of it.
+  /// clearances are this much smaller than the distances. It is 1e-6 of the model's extent
+  /// for pairs MuJoCo's single-precision broadphase finds (links with links, or with fixed
+  /// bodies other than the world); world obstacles use 1e-11 of it; pairs MuJoCo tests
+  /// with libccd (cylinders) at least twice opt.mpr_tolerance.
   double band() const;
   /// Collision pairs tested per query.
   std::size_t pairCount() const;
