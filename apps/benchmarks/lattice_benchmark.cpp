@@ -25,8 +25,9 @@ using namespace mpm;
 const char kUsage[] =
     "usage: mpm_lattice_benchmark [scene options] [--count N] [--seed S] [--units U]\n"
     "                             [--checks-per-step C] [--kind cfg|xy] [--planners LIST]\n"
-    "                             [--tasks FILE] [--time-limit S]\n"
+    "                             [--tasks FILE [--first N]] [--time-limit S]\n"
     "  --tasks FILE: a task set (.json) or a paper task file (.scen) instead of random tasks\n"
+    "  --first N: only the first N tasks of FILE\n"
     "  LIST: comma-separated from astar, wastar2, wastar10, lazy-astar (default: all)\n";
 
 struct PlannerSpec {
@@ -43,8 +44,9 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  std::set<std::string> valued = {"count", "seed",     "units", "checks-per-step",
-                                  "kind",  "planners", "tasks", "time-limit"};
+  std::set<std::string> valued = {"count",           "seed",       "units",
+                                  "checks-per-step", "kind",       "planners",
+                                  "tasks",           "time-limit", "first"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {});
   const int count = static_cast<int>(args.integer("count", 200, 1, 1000000));
@@ -81,7 +83,15 @@ int run(const std::vector<std::string>& argv) {
     requireCompatible(set, scene->dof(), units, *file);
     tasks = set.tasks;
     origin = *file;
+    if (args.text("first")) {
+      const auto first = static_cast<std::size_t>(args.integer("first", 1, 1, 1000000));
+      if (first < tasks.size()) {
+        tasks.resize(first);
+        origin += ", the first " + std::to_string(first);
+      }
+    }
   } else {
+    if (args.text("first")) throw cli::UsageError("--first: only with --tasks");
     TaskGeneratorOptions generate;
     generate.xy = kind == "xy";
     generate.count = count;
