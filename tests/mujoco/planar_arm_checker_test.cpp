@@ -286,8 +286,10 @@ INSTANTIATE_TEST_SUITE_P(Cylinders, CylinderBoundaries,
 // capsules tilted out of the plane, a visual cylinder), spheres, capsules, boxes rotated
 // about z and about any axis, tilted planes, obstacles on a fixed child body, contype and
 // conaffinity bits, <exclude>, <pair>, the three collision modes, the parent filter off.
+// With `cylinders`, what the cylinder pairs support: cylinder links (all at one height),
+// spheres on them, and spheres, boxes rotated about z spanning the links' height, planes.
 
-std::string randomWorld(std::mt19937& rng, int seed_variant) {
+std::string randomWorld(std::mt19937& rng, int seed_variant, bool cylinders = false) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
   std::ostringstream x;
   x.precision(17);
@@ -318,7 +320,8 @@ std::string randomWorld(std::mt19937& rng, int seed_variant) {
       << "\" ";
     double cx = 2.2 * u(rng), cy = 2.2 * u(rng);
     if (std::hypot(cx, cy) < 0.5) cx += cx < 0 ? -0.5 : 0.5;
-    const double kind = unit(rng);
+    double kind = unit(rng);
+    if (cylinders) kind = kind < 0.45 ? 0.0 : 0.5;  // spheres and boxes rotated about z
     if (kind < 0.25) {
       x << "type=\"sphere\" size=\"" << 0.05 + 0.3 * unit(rng) << "\" pos=\"" << cx << " " << cy
         << " " << 0.2 * u(rng) << "\"";
@@ -327,9 +330,11 @@ std::string randomWorld(std::mt19937& rng, int seed_variant) {
         << " " << 0.3 * u(rng) << " " << cx + 0.5 * u(rng) << " " << cy + 0.5 * u(rng) << " "
         << 0.3 * u(rng) << "\"";
     } else if (kind < 0.75) {
-      x << "type=\"box\" size=\"" << 0.05 + 0.3 * unit(rng) << " " << 0.05 + 0.3 * unit(rng) << " "
-        << 0.1 + 0.3 * unit(rng) << "\" pos=\"" << cx << " " << cy << " " << 0.1 * u(rng)
-        << "\" euler=\"0 0 " << M_PI * u(rng) << "\"";
+      const double sx = 0.05 + 0.3 * unit(rng), sy = 0.05 + 0.3 * unit(rng);
+      const double hz = cylinders ? 0.3 + 0.1 * unit(rng) : 0.1 + 0.3 * unit(rng);
+      const double z = cylinders ? 0.05 * u(rng) : 0.1 * u(rng);
+      x << "type=\"box\" size=\"" << sx << " " << sy << " " << hz << "\" pos=\"" << cx << " " << cy
+        << " " << z << "\" euler=\"0 0 " << M_PI * u(rng) << "\"";
     } else {
       x << "type=\"box\" size=\"" << 0.05 + 0.3 * unit(rng) << " " << 0.05 + 0.3 * unit(rng) << " "
         << 0.05 + 0.3 * unit(rng) << "\" pos=\"" << cx << " " << cy << " " << 0.2 * u(rng)
@@ -351,8 +356,10 @@ std::string randomWorld(std::mt19937& rng, int seed_variant) {
   obstacle_names.push_back("shelf_box");
   for (int i = 1; i <= links; ++i) {
     const double joint_x = 0.05 * u(rng), joint_y = 0.05 * u(rng);
-    x << "<body name=\"link" << i << "\" pos=\"" << (i == 1 ? 0.0 : length) << " " << 0.02 * u(rng)
-      << " " << (i == 1 ? 0.1 : 0.03 * u(rng)) << "\" euler=\"0 0 " << 0.3 * u(rng) << "\">"
+    const double y = 0.02 * u(rng);
+    const double z = i == 1 ? 0.1 : cylinders ? 0.0 : 0.03 * u(rng);
+    x << "<body name=\"link" << i << "\" pos=\"" << (i == 1 ? 0.0 : length) << " " << y << " " << z
+      << "\" euler=\"0 0 " << 0.3 * u(rng) << "\">"
       << "<joint name=\"joint" << i << "\" type=\"hinge\" axis=\"0 0 " << (unit(rng) < 0.3 ? -1 : 1)
       << "\" pos=\"" << joint_x << " " << joint_y << " " << 0.1 * u(rng) << "\" ref=\""
       << 0.5 * u(rng) << "\" "
@@ -361,14 +368,14 @@ std::string randomWorld(std::mt19937& rng, int seed_variant) {
     link_geom_names.push_back(geom);
     // With the parent filter off, adjacent links would always touch at the joint: shorten.
     const double from = parent_filter_off ? 0.12 : 0.0, to = parent_filter_off ? -0.12 : 0.0;
-    x << "<geom name=\"" << geom << "\" type=\"capsule\" size=\"" << 0.03 + 0.04 * unit(rng)
-      << "\" fromto=\"" << from << " 0 0 " << length + to << " 0 0\" contype=\"" << bits()
-      << "\" conaffinity=\"" << bits() << "\"/>";
+    x << "<geom name=\"" << geom << "\" type=\"" << (cylinders ? "cylinder" : "capsule")
+      << "\" size=\"" << 0.03 + 0.04 * unit(rng) << "\" fromto=\"" << from << " 0 0 " << length + to
+      << " 0 0\" contype=\"" << bits() << "\" conaffinity=\"" << bits() << "\"/>";
     if (unit(rng) < 0.4) {
       x << "<geom type=\"sphere\" size=\"" << 0.05 + 0.08 * unit(rng) << "\" pos=\""
         << length * unit(rng) << " " << 0.1 * u(rng) << " " << 0.05 * u(rng) << "\"/>";
     }
-    if (unit(rng) < 0.3) {
+    if (unit(rng) < 0.3 && !cylinders) {
       x << "<geom type=\"capsule\" size=\"0.03\" fromto=\"" << 0.3 * length << " 0 -0.1 "
         << 0.7 * length << " " << 0.1 * u(rng) << " 0.15\"/>";
     }
@@ -394,9 +401,10 @@ std::string randomWorld(std::mt19937& rng, int seed_variant) {
 
 class InlineWorlds : public test::MujocoTest, public ::testing::WithParamInterface<int> {};
 
+// Parameters from 100 on: cylinder worlds.
 TEST_P(InlineWorlds, SameAnswersAsMujoco) {
   std::mt19937 rng(1000 + GetParam());
-  const std::string xml = randomWorld(rng, GetParam());
+  const std::string xml = randomWorld(rng, GetParam() % 100, GetParam() >= 100);
   SCOPED_TRACE(xml);
   const auto scene = Scene::load(SceneSource::fromString(xml));
   std::string why;
@@ -422,6 +430,7 @@ TEST_P(InlineWorlds, SameAnswersAsMujoco) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Random, InlineWorlds, ::testing::Range(0, 30));
+INSTANTIATE_TEST_SUITE_P(RandomCylinders, InlineWorlds, ::testing::Range(100, 120));
 
 // ---------------------------------------------------------------------------------------
 // What the checker does not model falls back to MuJoCo.
