@@ -95,7 +95,9 @@ bool LatticeProblem::isMoveFree(const int* config, int action) {
     // end is known to collide.
     constexpr double kMargin = 1.0 + 1e-9;
     std::array<double, 16> reach{};  // the constructor allows at most 16 joints
-    if (end_status != kColliding) {
+    // Nor at one check per step: the only sample is then the end, checked once for all the
+    // edges that meet there, and a clearance query costs several checks.
+    if (end_status != kColliding && c > 1) {
       for (std::size_t i = 0; i < dof; ++i) q_[i] = lattice_.toRadians(i, config[i]);
       checker_.jointClearance(q_.data(), 2.0 * delta, reach.data());
     }
