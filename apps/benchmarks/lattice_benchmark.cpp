@@ -3,6 +3,7 @@
 // exhausting the lattice, never by a time limit) or reads `--tasks FILE` (a task set or one
 // of the paper's .scen files), and times A*, WA* and Lazy A* on them.
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -26,9 +27,12 @@ const char kUsage[] =
     "usage: mpm_lattice_benchmark [scene options] [--count N] [--seed S] [--units U]\n"
     "                             [--checks-per-step C] [--kind cfg|xy] [--planners LIST]\n"
     "                             [--tasks FILE [--first N]] [--time-limit S]\n"
+    "                             [--heuristic prefix|l1]\n"
     "  --tasks FILE: a task set (.json) or a paper task file (.scen) instead of random tasks\n"
     "  --first N: only the first N tasks of FILE\n"
-    "  LIST: comma-separated from astar, wastar2, wastar10, lazy-astar (default: all)\n";
+    "  LIST: comma-separated from astar, wastarW (W >= 1, e.g. wastar2, wastar5), lazy-astar\n"
+    "        (default: astar,wastar2,wastar10,lazy-astar)\n"
+    "  --heuristic: cfg goals' heuristic, as mpm plan's (default prefix)\n";
 
 struct PlannerSpec {
   std::string name;
@@ -46,7 +50,8 @@ double percentile(std::vector<double> v, double p) {
 int run(const std::vector<std::string>& argv) {
   std::set<std::string> valued = {"count",           "seed",       "units",
                                   "checks-per-step", "kind",       "planners",
-                                  "tasks",           "time-limit", "first"};
+                                  "tasks",           "time-limit", "first",
+                                  "heuristic"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {});
   const int count = static_cast<int>(args.integer("count", 200, 1, 1000000));
@@ -57,16 +62,31 @@ int run(const std::vector<std::string>& argv) {
   const double time_limit = args.number("time-limit", 30.0, 1e-3, 1e6);
   if (kind != "cfg" && kind != "xy") throw cli::UsageError("--kind: expected cfg or xy");
 
-  const std::vector<PlannerSpec> all = {{"astar", 1.0, false},
-                                        {"wastar2", 2.0, false},
-                                        {"wastar10", 10.0, false},
-                                        {"lazy-astar", 1.0, true}};
+  const std::string heuristic = args.text("heuristic").value_or("prefix");
+  if (heuristic != "prefix" && heuristic != "l1") {
+    throw cli::UsageError("--heuristic: '" + heuristic + "' is not prefix or l1");
+  }
   std::vector<PlannerSpec> planners;
   std::stringstream list(args.text("planners").value_or("astar,wastar2,wastar10,lazy-astar"));
   for (std::string name; std::getline(list, name, ',');) {
-    auto it = std::find_if(all.begin(), all.end(), [&](auto& p) { return p.name == name; });
-    if (it == all.end()) throw cli::UsageError("--planners: unknown planner '" + name + "'");
-    planners.push_back(*it);
+    if (name == "astar" || name == "lazy-astar") {
+      planners.push_back({name, 1.0, name == "lazy-astar"});
+      continue;
+    }
+    const std::string prefix = "wastar";
+    double weight = 0.0;
+    std::size_t used = 0;
+    try {
+      if (name.rfind(prefix, 0) == 0) weight = std::stod(name.substr(prefix.size()), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != name.size() - prefix.size() || !std::isfinite(weight) ||
+        !(weight >= 1.0)) {
+      throw cli::UsageError("--planners: unknown planner '" + name +
+                            "' (astar, lazy-astar, or wastarW with a weight W >= 1)");
+    }
+    planners.push_back({name, weight, false});
   }
 
   const auto scene = mujoco::Scene::load(cli::sceneSource(args));
@@ -74,6 +94,7 @@ int run(const std::vector<std::string>& argv) {
   auto checker = mujoco::makeArmChecker(scene);
   LatticePlannerOptions base;
   base.problem.checks_per_step = checks;
+  base.problem.prefix_heuristic = heuristic == "prefix";
 
   // The tasks, and the optimum of each where known (A* at w = 1 otherwise).
   std::vector<TaskRecord> tasks;
@@ -104,7 +125,8 @@ int run(const std::vector<std::string>& argv) {
   }
   std::cout << "scene: " << scene->source().describe() << "\ntasks: " << origin << " ("
             << tasks.size() << "), units " << units << ", " << checks
-            << " checks per step, time limit " << time_limit << " s, checker: "
+            << " checks per step, time limit " << time_limit << " s, heuristic " << heuristic
+            << ", checker: "
             << (dynamic_cast<mujoco::PlanarArmChecker*>(checker.get()) ? "native planar" : "MuJoCo")
             << "\n\n";
   std::cout << std::left << std::setw(12) << "planner" << std::right << std::setw(9) << "solved"
