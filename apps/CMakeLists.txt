@@ -1,6 +1,7 @@
 # Command-line plumbing shared by the subcommands.
 add_library(mpm_cli STATIC
   cli/arguments.cpp
+  cli/joint_values.cpp
   cli/output_file.cpp
   cli/scene_options.cpp
   cli/task_files.cpp

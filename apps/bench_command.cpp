@@ -115,7 +115,9 @@ int runBench(const std::vector<std::string>& argv) {
     if (!args.has(required)) throw cli::UsageError(std::string("--") + required + " is required");
   }
   const double time_limit = args.number("time-limit", 0.0, 0.0, 1e7);
-  if (!(time_limit > 0.0)) throw cli::UsageError("--time-limit: must be > 0");
+  if (!(time_limit > 0.0)) {
+    throw cli::UsageError("--time-limit: " + *args.text("time-limit") + " is not > 0");
+  }
   const int runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
   const double memory_mb = args.number("memory-limit", 8192.0, 1.0, 1e9);
   const int checks = static_cast<int>(args.integer("checks-per-step", 8, 1, 1024));
@@ -144,6 +146,7 @@ int runBench(const std::vector<std::string>& argv) {
   const double delta = 2.0 * M_PI / units;
   const ob::SpaceInformationPtr si = bridge::makeSpaceInformation(scene, checks, units);
   const Lattice lattice(units, scene->jointRanges());
+  cli::requireOnLattice(set, lattice, tasks_file);
   // Planners are made once here so that a bad parameter fails before any run.
   for (const PlannerSpec& spec : specs) makePlanner(spec, si);
 

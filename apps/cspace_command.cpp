@@ -8,6 +8,7 @@
 
 #include "cli/arguments.h"
 #include "cli/exit_codes.h"
+#include "cli/joint_values.h"
 #include "cli/output_file.h"
 #include "cli/scene_options.h"
 #include "cli/task_files.h"
@@ -23,6 +24,7 @@ namespace mpm::apps {
 namespace {
 
 constexpr double kSnapWarning = 1e-6;  // radians
+constexpr double kRangeSlack = 1e-9;   // radians, as the lattice allows
 
 const char kUsage[] =
     "usage: mpm cspace [scene options] [--units U] [--checks-per-step C] [--tasks FILE]\n"
@@ -102,6 +104,7 @@ int runCspace(const std::vector<std::string>& argv) {
     throw cli::UsageError("give --path or --paths, not both");
   const int checks = static_cast<int>(args.integer("checks-per-step", 8, 1, 1024));
   const int cell = static_cast<int>(args.integer("cell", 2, 1, 64));
+  cli::requireWritable(out);
 
   const auto scene = mujoco::Scene::load(cli::sceneSource(args));
   const std::size_t dof = scene->dof();
@@ -115,7 +118,8 @@ int runCspace(const std::vector<std::string>& argv) {
       args.integer("units", tasks ? tasks->scene.units : Lattice::kDefaultUnits, 4, 1 << 12));
   if (units % 2 != 0) throw cli::UsageError("--units: " + std::to_string(units) + " is not even");
   if (tasks) requireCompatible(*tasks, dof, units, *args.text("tasks"));
-  const Lattice lattice(units, scene->jointRanges());
+  const Lattice lattice = cli::latticeOf(*scene, units);
+  if (tasks) cli::requireOnLattice(*tasks, lattice, *args.text("tasks"));
   const auto [across, down] = jointsOption(args, dof);
 
   LatticeConfig through(dof, 0);
@@ -123,9 +127,9 @@ int runCspace(const std::vector<std::string>& argv) {
     through[i] = std::clamp(0, lattice.minIndex(i), lattice.maxIndex(i));
   }
   if (auto q = args.numbers("slice")) {
-    if (q->size() != dof) {
-      throw cli::UsageError("--slice: " + std::to_string(q->size()) +
-                            " values given, the arm has " + std::to_string(dof) + " joints");
+    if (const std::string problem = cli::jointValuesProblem(*q, scene->jointRanges(), kRangeSlack);
+        !problem.empty()) {
+      throw cli::UsageError("--slice: " + problem);
     }
     double snap = 0.0;
     through = lattice.nearest(*q, &snap);
@@ -165,7 +169,7 @@ int runCspace(const std::vector<std::string>& argv) {
   std::size_t plans = 0, plans_unsolved = 0, plans_off_slice = 0;
   for (const std::string& file : planFiles(args)) {
     const PlanFile plan = readPlanFile(file);
-    requireJoints(plan, dof, scene->source().describe());
+    requireFits(plan, scene->jointRanges(), scene->source().describe());
     if (const std::string note = otherSceneNote(plan, scene->source().describe()); !note.empty()) {
       std::cerr << "mpm cspace: " << note << "\n";
     }

@@ -6,6 +6,7 @@
 
 #include "cli/arguments.h"
 #include "cli/exit_codes.h"
+#include "cli/joint_values.h"
 #include "cli/output_file.h"
 #include "cli/scene_options.h"
 #include "commands.h"
@@ -17,6 +18,7 @@ namespace mpm::apps {
 namespace {
 
 constexpr double kSnapWarning = 1e-6;  // radians
+constexpr double kRangeSlack = 1e-9;   // radians, as the lattice allows
 
 const char kUsage[] =
     "usage: mpm plan [scene options] --start a,b,... (--goal c,d,... | --goal-xy x,y\n"
@@ -67,10 +69,11 @@ PlannerChoice choosePlanner(const cli::Arguments& args) {
 }
 
 LatticeConfig snapped(const Lattice& lattice, const std::vector<double>& q, const char* what) {
-  if (q.size() != lattice.dof()) {
-    throw cli::UsageError(std::string("--") + what + ": " + std::to_string(q.size()) +
-                          " values given, the arm has " + std::to_string(lattice.dof()) +
-                          " joints");
+  std::vector<JointRange> joints;
+  for (std::size_t i = 0; i < lattice.dof(); ++i) joints.push_back(lattice.joint(i));
+  if (const std::string problem = cli::jointValuesProblem(q, joints, kRangeSlack);
+      !problem.empty()) {
+    throw cli::UsageError(std::string("--") + what + ": " + problem);
   }
   LatticeConfig c(q.size());
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -140,8 +143,10 @@ int runPlan(const std::vector<std::string>& argv) {
     throw cli::UsageError("--goal-tolerance applies to --goal-xy only");
   }
 
+  if (auto out = args.text("path-out")) cli::requireWritable(*out);
+
   const auto scene = mujoco::Scene::load(cli::sceneSource(args));
-  const Lattice lattice(units, scene->jointRanges());
+  const Lattice lattice = cli::latticeOf(*scene, units);
   LatticeTask task;
   task.start = snapped(lattice, *args.numbers("start"), "start");
   if (args.has("goal")) {
@@ -189,6 +194,15 @@ int runPlan(const std::vector<std::string>& argv) {
   j["request"] = request;
   const std::string text = formatJson(j);
   if (auto out = args.text("path-out")) cli::writeFileAtomically(*out, text);
+  // A start or goal in collision or out of reach is bad input as well as an outcome: say
+  // which option on stderr too, where the other bad inputs are reported.
+  if (plan.search.status == SearchStatus::kInvalidStart) {
+    std::cerr << "mpm plan: --start " << *args.text("start") << ": " << plan.message << "\n";
+  } else if (plan.search.status == SearchStatus::kInvalidGoal) {
+    const char* option = args.has("goal") ? "goal" : "goal-xy";
+    std::cerr << "mpm plan: --" << option << " " << *args.text(option) << ": " << plan.message
+              << "\n";
+  }
   if (args.flag("json")) {
     std::cout << text;
   } else {

@@ -1,13 +1,21 @@
 #include "plan_reader.h"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
+#include "cli/joint_values.h"
+
 namespace mpm::apps {
 namespace {
+
+constexpr double kRangeSlack = 1e-9;  // radians, as the lattice allows
 
 using Json = nlohmann::json;
 
@@ -50,6 +58,11 @@ class Reader {
   }
   int integer(const Json& v, const std::string& where) const {
     if (!v.is_number_integer()) fail(where, "holds a value that is not an integer");
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<std::uint64_t>() <= std::numeric_limits<int>::max()
+                          : v.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                v.get<std::int64_t>() <= std::numeric_limits<int>::max();
+    if (!fits) fail(where, "holds " + v.dump() + ", too large for a lattice value");
     return v.get<int>();
   }
 
@@ -60,10 +73,15 @@ class Reader {
 }  // namespace
 
 PlanFile readPlanFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw std::runtime_error("plan file '" + path + "' is not a regular file");
+  }
   std::ifstream in(path);
   if (!in) throw std::runtime_error("plan file '" + path + "' cannot be read");
   std::stringstream text;
   text << in.rdbuf();
+  if (text.str().empty()) throw std::runtime_error("plan file '" + path + "' is empty");
   Json j;
   try {
     j = Json::parse(text.str());
@@ -122,13 +140,43 @@ PlanFile readPlanFile(const std::string& path) {
   return plan;
 }
 
-void requireJoints(const PlanFile& plan, std::size_t joints, const std::string& scene) {
-  if (plan.start_units.size() != joints) {
-    throw std::runtime_error("plan file '" + plan.name + "' is for an arm of " +
-                             std::to_string(plan.start_units.size()) + " joints, but " + scene +
-                             " has " + std::to_string(joints) +
+void requireFits(const PlanFile& plan, const std::vector<JointRange>& joints,
+                 const std::string& scene) {
+  const std::string file = "plan file '" + plan.name + "'";
+  if (plan.start_units.size() != joints.size()) {
+    throw std::runtime_error(file + " is for an arm of " + std::to_string(plan.start_units.size()) +
+                             " joints, but " + scene + " has " + std::to_string(joints.size()) +
                              " (give the scene options the plan was made with)");
   }
+  for (std::size_t r = 0; r < plan.path.size(); ++r) {
+    if (const std::string problem = cli::jointValuesProblem(plan.path[r], joints, kRangeSlack);
+        !problem.empty()) {
+      throw std::runtime_error(file + ": field 'path[" + std::to_string(r) + "]': " + problem);
+    }
+  }
+  std::optional<Lattice> on;
+  try {
+    on.emplace(plan.units, joints);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(file + ": field 'request.units': " + e.what());
+  }
+  const Lattice& lattice = *on;
+  auto onLattice = [&](const LatticeConfig& c, const std::string& field) {
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (c[i] < lattice.minIndex(i) || c[i] > lattice.maxIndex(i)) {
+        throw std::runtime_error(file + ": field '" + field + "': joint " + std::to_string(i + 1) +
+                                 " value " + std::to_string(c[i]) + " is outside [" +
+                                 std::to_string(lattice.minIndex(i)) + ", " +
+                                 std::to_string(lattice.maxIndex(i)) + "] at " +
+                                 std::to_string(plan.units) + " units per turn");
+      }
+    }
+  };
+  for (std::size_t r = 0; r < plan.path_units.size(); ++r) {
+    onLattice(plan.path_units[r], "path_units[" + std::to_string(r) + "]");
+  }
+  onLattice(plan.start_units, "request.start_units");
+  if (plan.goal_units) onLattice(*plan.goal_units, "request.goal_units");
 }
 
 std::string otherSceneNote(const PlanFile& plan, const std::string& scene) {

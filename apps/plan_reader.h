@@ -27,9 +27,11 @@ struct PlanFile {
 /// a missing or malformed field, or rows of different lengths.
 PlanFile readPlanFile(const std::string& path);
 
-/// Throws std::runtime_error unless the plan is for an arm of `joints` joints (the scene is
-/// named in the message).
-void requireJoints(const PlanFile& plan, std::size_t joints, const std::string& scene);
+/// Throws std::runtime_error unless the plan fits the arm of `joints`: as many joints (the
+/// scene is named in the message), every configuration of 'path' within the joints' ranges
+/// (cli/joint_values.h), every lattice value on the lattice of the plan's units.
+void requireFits(const PlanFile& plan, const std::vector<JointRange>& joints,
+                 const std::string& scene);
 
 /// A note for stderr when the plan records another scene than `scene` (a description as
 /// SceneSource::describe() gives it), else empty: a plan drawn or replayed on the wrong

@@ -7,6 +7,7 @@
 
 #include "cli/arguments.h"
 #include "cli/exit_codes.h"
+#include "cli/joint_values.h"
 #include "cli/output_file.h"
 #include "cli/scene_options.h"
 #include "commands.h"
@@ -61,17 +62,9 @@ Format formatOf(const std::string& out) {
 
 std::vector<double> configOption(const cli::Arguments& args, const mujoco::Scene& scene) {
   const std::vector<double> q = *args.numbers("config");
-  if (q.size() != scene.dof()) {
-    throw cli::UsageError("--config: " + std::to_string(q.size()) + " values given, the arm has " +
-                          std::to_string(scene.dof()) + " joints");
-  }
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const mujoco::ArmJoint& j = scene.joints()[i];
-    if (!j.wraps && (q[i] < j.lower - kRangeSlack || q[i] > j.upper + kRangeSlack)) {
-      throw cli::UsageError("--config: joint " + std::to_string(i + 1) + " ('" + j.name + "') at " +
-                            std::to_string(q[i]) + " rad is outside its range [" +
-                            std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]");
-    }
+  if (const std::string problem = cli::jointValuesProblem(q, scene.jointRanges(), kRangeSlack);
+      !problem.empty()) {
+    throw cli::UsageError("--config: " + problem);
   }
   return q;
 }
@@ -113,6 +106,7 @@ int runRender(const std::vector<std::string>& argv) {
     throw cli::UsageError("--frame-step applies to .gif output only");
   }
   const long frame_step = args.integer("frame-step", 0, 1, 1L << 30);
+  cli::requireWritable(out);
 
   const auto scene = mujoco::Scene::load(cli::sceneSource(args));
   mujoco::CollisionChecker checker(scene);
@@ -124,7 +118,7 @@ int runRender(const std::vector<std::string>& argv) {
     start = configOption(args, *scene);
   } else if (auto file = args.text("path")) {
     const PlanFile plan = readPlanFile(*file);
-    requireJoints(plan, scene->dof(), scene->source().describe());
+    requireFits(plan, scene->jointRanges(), scene->source().describe());
     if (const std::string note = otherSceneNote(plan, scene->source().describe()); !note.empty()) {
       std::cerr << "mpm render: " << note << "\n";
     }

@@ -40,7 +40,7 @@ int replay(const std::vector<std::string>& argv) {
 
   const auto scene = mujoco::Scene::load(cli::sceneSource(args));
   const PlanFile plan = readPlanFile(*args.text("path"));
-  requireJoints(plan, scene->dof(), scene->source().describe());
+  requireFits(plan, scene->jointRanges(), scene->source().describe());
   if (const std::string note = otherSceneNote(plan, scene->source().describe()); !note.empty()) {
     std::cerr << "mpm replay: " << note << "\n";
   }

@@ -60,10 +60,16 @@ int runTasks(const std::vector<std::string>& argv) {
   }
   const int units = static_cast<int>(args.integer("units", Lattice::kDefaultUnits, 4, 1 << 16));
   if (units % 2) throw cli::UsageError("--units: " + std::to_string(units) + " is not even");
+  // No lattice configuration puts the end effector exactly on a random point: the generator
+  // would search for a solvable task forever.
+  if (options.xy && options.solvable && options.tolerance == 0.0) {
+    throw cli::UsageError("--goal-tolerance: 0 with --kind xy --solvable: no task is solvable");
+  }
+  cli::requireWritable(*args.text("out"));
 
   const mujoco::SceneSource source = cli::sceneSource(args);
   const auto scene = mujoco::Scene::load(source);
-  const Lattice lattice(units, scene->jointRanges());
+  const Lattice lattice = cli::latticeOf(*scene, units);
   const auto checker = mujoco::makeArmChecker(scene);
   const bool show = ::isatty(STDERR_FILENO);
   if (show) {

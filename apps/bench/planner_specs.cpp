@@ -20,8 +20,14 @@
 #include <ompl/geometric/planners/rrt/pRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <optional>
+#include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "cli/arguments.h"
 #include "mpm/bridge/lattice_planner.h"
@@ -78,6 +84,56 @@ const std::map<std::string, Factory>& registry() {
   return planners;
 }
 
+// A number as the whole of `text` (strtod's syntax, so "nan" and "inf" count), if it is one.
+std::optional<double> numberIn(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return std::nullopt;
+  return v;
+}
+
+// Whether a parameter given `given` now reads back as that value. OMPL converts with
+// std::stoi and friends, which stop at the first character they cannot use ("2.5" is 2,
+// "3abc" is 3), wrap negative values of unsigned parameters ("-1" is 2^64 - 1), truncate to
+// the parameter's type and take any text but "0" or "false" as true: a value that does not
+// survive the round trip was not set as given.
+bool readsBackAs(const std::string& given, const std::string& now) {
+  if (now.empty() || now == given) return true;  // no getter, or the same text
+  const auto a = numberIn(given), b = numberIn(now);
+  if (a && b) return std::abs(*a - *b) <= 1e-6 * std::max(1.0, std::abs(*a));  // float params
+  static const std::set<std::string> kTrue = {"true", "True", "TRUE"},
+                                     kFalse = {"false", "False", "FALSE"};
+  return (now == "1" && kTrue.count(given)) || (now == "0" && kFalse.count(given));
+}
+
+void setParameter(ompl::base::Planner& planner, const PlannerSpec& spec, const std::string& key,
+                  const std::string& value) {
+  const std::string what = "--planners: " + spec.name + ": " + key + "=" + value;
+  if (const auto v = numberIn(value); v && !std::isfinite(*v)) {
+    throw cli::UsageError(what + ": '" + value + "' is not a finite number");
+  }
+  bool set = false;
+  std::string why;
+  try {
+    // False when the planner's setter or OMPL's conversion throws std::invalid_argument
+    // (OMPL prints why); other conversion errors (out of range, OMPL's own stod) escape.
+    set = planner.params().setParam(key, value);
+  } catch (const std::out_of_range&) {
+    why = "out of range";
+  } catch (const std::exception& e) {
+    why = e.what();
+  }
+  if (!set) {
+    throw cli::UsageError(what + ": rejected" + (why.empty() ? "" : ": " + why));
+  }
+  const std::string now = planner.params()[key].getValue();
+  if (!readsBackAs(value, now)) {
+    throw cli::UsageError(what + ": " + key + " cannot hold '" + value + "' (it became " + now +
+                          ")");
+  }
+}
+
 }  // namespace
 
 std::string knownPlannerNames() {
@@ -131,9 +187,7 @@ ompl::base::PlannerPtr makePlanner(const PlannerSpec& spec,
       throw cli::UsageError("--planners: " + spec.name + " has no parameter '" + key +
                             "' (it has: " + known + ")");
     }
-    if (!planner->params().setParam(key, value)) {
-      throw cli::UsageError("--planners: " + spec.name + " rejects " + key + "=" + value);
-    }
+    setParameter(*planner, spec, key, value);
   }
   // Distinct names keep two variants of one planner apart in the logs and the database.
   if (isLatticePlanner(spec) || !spec.params.empty()) planner->setName(spec.text);

@@ -62,10 +62,11 @@ long Arguments::integer(const std::string& name, long fallback, long lo, long hi
   char* end = nullptr;
   errno = 0;
   const long v = std::strtol(begin, &end, 10);
-  if (t->empty() || end != begin + t->size() || errno == ERANGE) {
+  if (t->empty() || end != begin + t->size()) {
     throw UsageError("--" + name + ": '" + *t + "' is not an integer");
   }
-  if (v < lo || v > hi) {
+  // Beyond long's range (ERANGE) is beyond [lo, hi] too: say so rather than "not an integer".
+  if (errno == ERANGE || v < lo || v > hi) {
     throw UsageError("--" + name + ": " + *t + " is outside [" + std::to_string(lo) + ", " +
                      std::to_string(hi) + "]");
   }

@@ -31,6 +31,14 @@ mujoco::SceneSource sceneSource(const Arguments& args) {
   return source;
 }
 
+Lattice latticeOf(const mujoco::Scene& scene, int units) {
+  try {
+    return Lattice(units, scene.jointRanges());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--units: " + std::to_string(units) + ": " + e.what());
+  }
+}
+
 std::string portablePath(const std::string& path) {
   if (path.empty()) return path;
   std::error_code ec;

@@ -17,6 +17,9 @@ const char* sceneOptionsUsage();
 /// The default scene file shipped with mpm.
 std::string defaultSceneFile();
 mujoco::SceneSource sceneSource(const Arguments& args);
+/// The lattice of the scene's joints at `units` per turn (the value of --units); one that does
+/// not fit a state key is a UsageError naming --units.
+Lattice latticeOf(const mujoco::Scene& scene, int units);
 /// A path to a shipped scene file as "scenes/..." (the same on every machine and checkout),
 /// any other path as given: how task sets and logs record where a scene came from.
 std::string portablePath(const std::string& path);
