@@ -4,7 +4,10 @@
 add_executable(bad_input_tests
   bad_input.cpp
   command_line_test.cpp
+  committed_plans_test.cpp
+  determinism_test.cpp
   library_test.cpp
+  limits_test.cpp
   numeric_options_test.cpp
   plan_files_test.cpp
   scene_files_test.cpp

@@ -1,0 +1,53 @@
+// The limits' deterministic parts (never their timing): each stops the search with its own
+// status and exit code, and the plan file it leaves says so in full.
+#include <nlohmann/json.hpp>
+
+#include "bad_input.h"
+
+namespace mpm::test {
+namespace {
+
+// The first task of the paper's 2-link hard set: A* needs tens of thousands of expansions.
+const char kTask[] = "plan --start 0,0 --goal -1.3989904785517048,0.5154175447295755 --json";
+
+nlohmann::json planWith(const std::string& limit, int exit_code) {
+  const std::string out = tempPath("limits_plan.json");
+  const auto r = runMpm(std::string(kTask) + " " + limit + " --path-out " + out);
+  EXPECT_EQ(r.exit_code, exit_code) << limit << "\n" << r.err;
+  const auto printed = nlohmann::json::parse(r.out);
+  const auto written = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(printed, written) << "the file is the printed object";
+  EXPECT_TRUE(written["path"].empty());
+  EXPECT_TRUE(written["cost"].is_null());
+  std::filesystem::remove(out);
+  return written;
+}
+
+TEST(Limits, ExpansionLimitStopsAtExactlyN) {
+  for (int n : {1, 100, 2500}) {
+    const auto j = planWith("--max-expansions " + std::to_string(n), 5);
+    EXPECT_EQ(j["status"], "expansion_limit");
+    EXPECT_EQ(j["stats"]["expansions"], n);
+    EXPECT_EQ(j["message"], "stopped by the expansion limit");
+  }
+}
+
+TEST(Limits, TimeLimitGivesTimeout) {
+  const auto j = planWith("--time-limit 0", 4);
+  EXPECT_EQ(j["status"], "timeout");
+  EXPECT_EQ(j["message"], "stopped by the time limit");
+}
+
+TEST(Limits, MemoryLimitGivesMemoryLimit) {
+  for (const std::string planner : {"astar", "lazy-astar"}) {
+    const auto j = planWith("--memory-limit 1 --planner " + planner, 6);
+    EXPECT_EQ(j["status"], "memory_limit") << planner;
+    EXPECT_EQ(j["message"], "stopped by the memory limit");
+    // Stopped at the first check past the limit: over 1 MiB, by at most one doubling.
+    EXPECT_GT(j["stats"]["memory_bytes"].get<double>(), 1048576.0);
+    EXPECT_LT(j["stats"]["memory_bytes"].get<double>(), 3 * 1048576.0);
+  }
+}
+
+}  // namespace
+}  // namespace mpm::test
