@@ -109,7 +109,7 @@ bool readsBackAs(const std::string& given, const std::string& now) {
 
 void setParameter(ompl::base::Planner& planner, const PlannerSpec& spec, const std::string& key,
                   const std::string& value) {
-  const std::string what = "--planners: " + spec.name + ": " + key + "=" + value;
+  const std::string what = "--planners: " + spec.name + " rejects " + key + "=" + value;
   if (const auto v = numberIn(value); v && !std::isfinite(*v)) {
     throw cli::UsageError(what + ": '" + value + "' is not a finite number");
   }
@@ -125,7 +125,7 @@ void setParameter(ompl::base::Planner& planner, const PlannerSpec& spec, const s
     why = e.what();
   }
   if (!set) {
-    throw cli::UsageError(what + ": rejected" + (why.empty() ? "" : ": " + why));
+    throw cli::UsageError(what + (why.empty() ? "" : ": " + why));
   }
   const std::string now = planner.params()[key].getValue();
   if (!readsBackAs(value, now)) {

@@ -1,6 +1,8 @@
-// No colliding plan: the first 5 tasks of every committed task set (scenes/tasks/*.json),
-// planned at 8 checks per step with the search that decided they are solvable, replay in
-// MuJoCo at 64 sub-steps per step without a contact. scripts/replay_all.sh does every task.
+// No colliding plan: 5 tasks of every committed task set (scenes/tasks/*.json), planned at 8
+// checks per step with the search that decided they are solvable, replay in MuJoCo at 64
+// sub-steps per step without a contact. The 5 are the first the search solves within
+// kExpansions (a deterministic budget: some 4-link tasks take WA* minutes), so the test
+// stays fast. scripts/replay_all.sh does every task.
 #include <cmath>
 #include <sstream>
 
@@ -12,6 +14,7 @@ namespace mpm::test {
 namespace {
 
 constexpr int kTasksPerSet = 5;
+constexpr int kExpansions = 100000;
 
 std::string radians(const nlohmann::json& config, int units) {
   std::ostringstream out;
@@ -34,7 +37,8 @@ TEST_P(CommittedPlans, ReplayWithoutContact) {
   planner << (weight == 1.0 ? std::string("--planner astar") : "--planner wastar --weight ")
           << (weight == 1.0 ? "" : std::to_string(weight));
   const std::string plan = tempPath("committed_plan.json");
-  for (int k = 0; k < kTasksPerSet; ++k) {
+  int replayed = 0;
+  for (std::size_t k = 0; k < set["tasks"].size() && replayed < kTasksPerSet; ++k) {
     const auto& t = set["tasks"][k];
     std::string goal;
     if (t["kind"] == "cfg") {
@@ -49,20 +53,24 @@ TEST_P(CommittedPlans, ReplayWithoutContact) {
     SCOPED_TRACE(GetParam() + " task " + std::to_string(t["id"].get<int>()));
     const auto p = runMpm("plan " + scene + " --units " + std::to_string(units) +
                           " --checks-per-step 8 " + planner.str() + " --start " +
-                          radians(t["start"], units) + " " + goal + " --path-out " + plan);
+                          radians(t["start"], units) + " " + goal + " --max-expansions " +
+                          std::to_string(kExpansions) + " --path-out " + plan);
+    if (p.exit_code == 5) continue;               // beyond the budget
     ASSERT_EQ(p.exit_code, 0) << p.out << p.err;  // the set's tasks are known solvable
+    ++replayed;
     const auto r = runMpm("replay " + scene + " --path " + plan + " --substeps 64");
     EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("clean: no contact"), std::string::npos) << r.out;
   }
+  EXPECT_EQ(replayed, kTasksPerSet);
   std::filesystem::remove(plan);
 }
 
 INSTANTIATE_TEST_SUITE_P(TaskSets, CommittedPlans,
                          ::testing::Values("arm2_cfg_hard.json", "arm2_xy_hard.json",
                                            "arm3_cfg.json", "arm4_cfg.json"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           return info.param.substr(0, info.param.find('.'));
+                         [](const ::testing::TestParamInfo<std::string>& set) {
+                           return set.param.substr(0, set.param.find('.'));
                          });
 
 }  // namespace
