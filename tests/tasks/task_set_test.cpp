@@ -94,6 +94,33 @@ TEST(TaskSet, ErrorsNameTheFieldAndValue) {
   EXPECT_NE(errorOf(with("\"id\":1,", "")).find("tasks[1].id: missing"), std::string::npos);
 }
 
+// Found by fuzz/task_set_fuzzer.cpp: a number JSON cannot hold escaped as nlohmann's
+// out_of_range instead of a TaskFileError, and integers past int's range were wrapped
+// (units 4294967552 read as 256).
+TEST(TaskSet, OutOfRangeNumbersAreErrorsNotWrapped) {
+  const std::string good = toJson(sample());
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    return t.replace(t.find(from), from.size(), to);
+  };
+  EXPECT_NE(errorOf(with("570.0", "1e400")).find("t.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(errorOf(with("\"units\":256", "\"units\":4294967552")).find("scene.units"),
+            std::string::npos);
+  EXPECT_NE(errorOf(with("\"joints\":2", "\"joints\":4294967298")).find("scene.joints"),
+            std::string::npos);
+  EXPECT_NE(errorOf(with("\"version\": 1", "\"version\": 4294967297")).find("version"),
+            std::string::npos);
+  EXPECT_NE(errorOf(with("\"id\":1,", "\"id\":2147483648,")).find("tasks[1].id"),
+            std::string::npos);
+  EXPECT_NE(errorOf(with("\"start\":[0,0]", "\"start\":[0,-2147483649]"))
+                .find("tasks[0].start: expected integers"),
+            std::string::npos);
+  EXPECT_EQ(parseTaskSet(with("\"start\":[0,0]", "\"start\":[0,-2147483648]"), "t.json")
+                .tasks[0]
+                .task.start[1],
+            -2147483648);
+}
+
 TEST(TaskSet, RejectsASetForAnotherRobot) {
   const TaskSet set = sample();
   EXPECT_NO_THROW(requireCompatible(set, 2, 256, "t.json"));
@@ -159,6 +186,9 @@ TEST_F(PaperImport, BadLinesNameTheLine) {
   EXPECT_NE(errorOfFile("2\n1 2.5 3 4 5").find("line 2: field 2: '2.5' is not an integer"),
             std::string::npos);
   EXPECT_NE(errorOfFile("2\n").find("no tasks"), std::string::npos);
+  // Found by fuzz/paper_tasks_fuzzer.cpp: converting it to int was undefined behaviour.
+  EXPECT_NE(errorOfFile("2\n9323599991 2 3 2 35").find("line 2: field 1: '9323599991' is out of range"),
+            std::string::npos);
 }
 
 // The paper's own files, where the shared folder is beside the checkout.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -27,6 +28,15 @@ const Json& member(const Json& object, const char* key, const std::string& name,
   return *it;
 }
 
+// An integer JSON value that an int holds: nlohmann's get<int>() would wrap a larger one
+// (units 4294967552 read as 256).
+bool isInt(const Json& v) {
+  constexpr auto kMax = std::numeric_limits<int>::max();
+  constexpr auto kMin = std::numeric_limits<int>::min();
+  if (v.is_number_unsigned()) return v.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMax);
+  return v.is_number_integer() && v.get<std::int64_t>() >= kMin && v.get<std::int64_t>() <= kMax;
+}
+
 std::vector<int> integers(const Json& value, std::size_t count, const std::string& name,
                           const std::string& field) {
   if (!value.is_array() || value.size() != count) {
@@ -34,7 +44,7 @@ std::vector<int> integers(const Json& value, std::size_t count, const std::strin
   }
   std::vector<int> out;
   for (const Json& v : value) {
-    if (!v.is_number_integer()) {
+    if (!isInt(v)) {
       fail(name, field, "expected integers, got " + shown(value));
     }
     out.push_back(v.get<int>());
@@ -109,7 +119,7 @@ TaskSet parseTaskSet(const std::string& content, const std::string& name) {
   Json j;
   try {
     j = Json::parse(content);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for 1e400
     throw TaskFileError(name + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) fail(name, "top level", "expected an object");
@@ -117,7 +127,7 @@ TaskSet parseTaskSet(const std::string& content, const std::string& name) {
     fail(name, "format", "expected \"mpm-task-set\", got " + shown(j["format"]));
   }
   const Json& version = member(j, "version", name, "");
-  if (!version.is_number_integer() || version.get<int>() != TaskSet::kFormatVersion) {
+  if (!isInt(version) || version.get<int>() != TaskSet::kFormatVersion) {
     fail(name, "version",
          "this mpm reads version " + std::to_string(TaskSet::kFormatVersion) + ", got " +
              shown(version));
@@ -125,12 +135,12 @@ TaskSet parseTaskSet(const std::string& content, const std::string& name) {
   TaskSet set;
   const Json& scene = member(j, "scene", name, "");
   const Json& joints = member(scene, "joints", name, "scene");
-  if (!joints.is_number_integer() || joints.get<int>() < 1) {
+  if (!isInt(joints) || joints.get<int>() < 1) {
     fail(name, "scene.joints", "expected a positive integer, got " + shown(joints));
   }
   set.scene.joints = joints.get<std::size_t>();
   const Json& units = member(scene, "units", name, "scene");
-  if (!units.is_number_integer() || units.get<int>() < 4 || units.get<int>() % 2) {
+  if (!isInt(units) || units.get<int>() < 4 || units.get<int>() % 2) {
     fail(name, "scene.units", "expected an even integer >= 4, got " + shown(units));
   }
   set.scene.units = units.get<int>();
@@ -142,14 +152,14 @@ TaskSet parseTaskSet(const std::string& content, const std::string& name) {
   if (j.contains("generator") && j["generator"].is_object()) {
     const Json& g = j["generator"];
     if (g.contains("kind") && g["kind"].is_string()) set.generator.kind = g["kind"];
-    if (g.contains("count") && g["count"].is_number_integer()) set.generator.count = g["count"];
+    if (g.contains("count") && isInt(g["count"])) set.generator.count = g["count"];
     if (g.contains("seed") && g["seed"].is_number_unsigned()) set.generator.seed = g["seed"];
     if (g.contains("solvable") && g["solvable"].is_boolean())
       set.generator.solvable = g["solvable"];
-    if (g.contains("hardest_of") && g["hardest_of"].is_number_integer())
+    if (g.contains("hardest_of") && isInt(g["hardest_of"]))
       set.generator.hardest_of = g["hardest_of"];
     if (g.contains("measure") && g["measure"].is_string()) set.generator.measure = g["measure"];
-    if (g.contains("checks_per_step") && g["checks_per_step"].is_number_integer())
+    if (g.contains("checks_per_step") && isInt(g["checks_per_step"]))
       set.generator.checks_per_step = g["checks_per_step"];
     if (g.contains("source") && g["source"].is_string()) set.generator.source = g["source"];
     if (g.contains("search_weight") && g["search_weight"].is_number()) {
@@ -163,7 +173,7 @@ TaskSet parseTaskSet(const std::string& content, const std::string& name) {
     const Json& t = tasks[i];
     TaskRecord r;
     const Json& id = member(t, "id", name, where);
-    if (!id.is_number_integer()) fail(name, where + ".id", "expected an integer, got " + shown(id));
+    if (!isInt(id)) fail(name, where + ".id", "expected an integer, got " + shown(id));
     r.id = id.get<int>();
     r.task.start =
         integers(member(t, "start", name, where), set.scene.joints, name, where + ".start");
@@ -266,6 +276,11 @@ TaskSet importPaperTasks(const std::string& path, bool costs_are_optimal) {
       if (v != std::floor(v)) {
         throw TaskFileError(where + ": field " + std::to_string(i + 1) + ": '" + words[i] +
                             "' is not an integer");
+      }
+      // Converting a double outside int's range is undefined behaviour.
+      if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+        throw TaskFileError(where + ": field " + std::to_string(i + 1) + ": '" + words[i] +
+                            "' is out of range");
       }
       return static_cast<int>(v);
     };
