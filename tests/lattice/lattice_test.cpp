@@ -44,6 +44,10 @@ TEST(Lattice, RangesBecomeIndexBounds) {
   EXPECT_EQ(narrow.maxIndex(0), 2);
   EXPECT_THROW(Lattice(16, {{"a", false, 0.1, 0.2}}), std::invalid_argument);  // no value
   EXPECT_THROW(Lattice(16, {{"a", false, 0.0, std::nan("")}}), std::invalid_argument);
+  // Found by fuzz/scene_fuzzer.cpp: a finite range whose indices no int holds (converting
+  // them was undefined behaviour).
+  EXPECT_THROW(Lattice(256, {{"a", false, -1e300, 1e300}}), std::invalid_argument);
+  EXPECT_THROW(Lattice(256, {{"a", false, 0.0, 1e10}}), std::invalid_argument);
 }
 
 TEST(Lattice, ActionsWrapOnlyOnWrappingJoints) {

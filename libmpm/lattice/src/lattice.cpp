@@ -11,6 +11,10 @@ namespace {
 // units/2 even though pi is not exactly representable.
 constexpr double kRangeSlack = 1e-9;
 
+// Bound on |index| of a limited joint: indices and their differences stay far inside int
+// (converting a larger double to int is undefined behaviour), and no real arm comes near.
+constexpr double kMaxIndex = 1 << 30;
+
 int bitsFor(std::uint64_t values) {
   int bits = 0;
   while ((std::uint64_t{1} << bits) < values) ++bits;
@@ -45,8 +49,16 @@ Lattice::Lattice(int units, std::vector<JointRange> joints)
         msg << jointLabel(j, i) << ": invalid range [" << j.lower << ", " << j.upper << "]";
         throw std::invalid_argument(msg.str());
       }
-      lo = static_cast<int>(std::ceil(j.lower / delta_ - kRangeSlack));
-      hi = static_cast<int>(std::floor(j.upper / delta_ + kRangeSlack));
+      const double lo_index = std::ceil(j.lower / delta_ - kRangeSlack);
+      const double hi_index = std::floor(j.upper / delta_ + kRangeSlack);
+      if (lo_index < -kMaxIndex || hi_index > kMaxIndex) {
+        std::ostringstream msg;
+        msg << jointLabel(j, i) << ": range [" << j.lower << ", " << j.upper
+            << "] is too wide for a lattice (at most " << kMaxIndex * delta_ << " rad either way)";
+        throw std::invalid_argument(msg.str());
+      }
+      lo = static_cast<int>(lo_index);
+      hi = static_cast<int>(hi_index);
       if (lo > hi) {
         std::ostringstream msg;
         msg << jointLabel(j, i) << ": range [" << j.lower << ", " << j.upper
