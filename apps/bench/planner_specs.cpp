@@ -20,6 +20,7 @@
 #include <ompl/geometric/planners/rrt/pRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
+#include <exception>
 #include <functional>
 #include <sstream>
 
@@ -131,7 +132,16 @@ ompl::base::PlannerPtr makePlanner(const PlannerSpec& spec,
       throw cli::UsageError("--planners: " + spec.name + " has no parameter '" + key +
                             "' (it has: " + known + ")");
     }
-    if (!planner->params().setParam(key, value)) {
+    // OMPL catches only std::invalid_argument from its parsing and the planners' setters:
+    // "99999999999" for an int escapes as std::out_of_range, and a setter may throw more.
+    bool set = false;
+    try {
+      set = planner->params().setParam(key, value);
+    } catch (const std::exception& e) {
+      throw cli::UsageError("--planners: " + spec.name + " rejects " + key + "=" + value + " (" +
+                            e.what() + ")");
+    }
+    if (!set) {
       throw cli::UsageError("--planners: " + spec.name + " rejects " + key + "=" + value);
     }
   }
