@@ -61,24 +61,23 @@ unsigned int MujocoMotionValidator::stateCount(const ob::State* s1, const ob::St
   return n * space.getValidSegmentCountFactor();
 }
 
+bool MujocoMotionValidator::count(bool valid) const {
+  std::lock_guard<std::mutex> lock(count_mutex_);
+  ++(valid ? valid_ : invalid_);
+  return valid;
+}
+
 bool MujocoMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   // The end first: planners extend towards states that are often invalid themselves.
-  if (!si_->isValid(s2)) {
-    ++invalid_;
-    return false;
-  }
+  if (!si_->isValid(s2)) return count(false);
   const unsigned int n = stateCount(s1, s2);
   ScratchState scratch(*si_);
   const ob::StateSpace& space = *si_->getStateSpace();
   for (unsigned int i = 1; i < n; ++i) {
     space.interpolate(s1, s2, static_cast<double>(i) / n, scratch.get());
-    if (!si_->isValid(scratch.get())) {
-      ++invalid_;
-      return false;
-    }
+    if (!si_->isValid(scratch.get())) return count(false);
   }
-  ++valid_;
-  return true;
+  return count(true);
 }
 
 bool MujocoMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
@@ -103,11 +102,9 @@ bool MujocoMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2
         space.interpolate(s1, s2, lastValid.second, lastValid.first);
       }
     }
-    ++invalid_;
-    return false;
+    return count(false);
   }
-  ++valid_;
-  return true;
+  return count(true);
 }
 
 }  // namespace mpm::bridge

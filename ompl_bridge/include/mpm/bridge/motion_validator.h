@@ -15,6 +15,7 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include <mutex>
 #include <utility>
 
 #include "mpm/lattice/lattice.h"
@@ -48,7 +49,13 @@ class MujocoMotionValidator : public ompl::base::MotionValidator {
                    std::pair<ompl::base::State*, double>& lastValid) const override;
 
  private:
+  // OMPL's multi-threaded planners call checkMotion from several threads at once, and the
+  // counters it keeps (valid_, invalid_, plain unsigned ints of ompl::base::MotionValidator)
+  // would race: every update goes through here.
+  bool count(bool valid) const;
+
   double max_step_;
+  mutable std::mutex count_mutex_;
 };
 
 }  // namespace mpm::bridge
