@@ -10,6 +10,7 @@ include(GNUInstallDirs)
 option(MPM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(MPM_BUILD_APPS "Build the mpm command-line tool" ON)
 option(MPM_BUILD_OMPL_BRIDGE "Build the OMPL bridge (mpm::ompl_bridge)" ON)
+option(MPM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -48,6 +49,10 @@ if(MPM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+# The fuzz targets, and (with the tests) the replay of their committed corpus.
+if(MPM_BUILD_FUZZERS OR MPM_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 
 # The installable package (find_package(mpm); cmake/install.cmake) and the OMPL example.
