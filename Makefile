@@ -1,6 +1,6 @@
 # The two quick-start commands, and their sanitizer sibling. Each one first installs
 # whatever Debian packages are missing, then configures and builds with CMake presets.
-.PHONY: run test test-asan deps build build-asan clean
+.PHONY: run test test-asan test-tsan deps build build-asan build-tsan build-fuzz clean
 
 deps:
 	./scripts/install-deps.sh
@@ -12,6 +12,16 @@ build: deps
 build-asan: deps
 	cmake --preset asan
 	cmake --build --preset asan
+
+# The thread tests (tests/threads) under ThreadSanitizer (docs/RELIABILITY.md).
+build-tsan: deps
+	cmake --preset tsan
+	cmake --build --preset tsan
+
+# The libFuzzer targets (clang; fuzz/run.sh TARGET runs one, docs/RELIABILITY.md).
+build-fuzz: deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz
 
 # The main job on the embedded default scene: lattice planners against RRTConnect and PRM
 # on the 30 hardest of the committed 2-link tasks, same checker, same resolution.
@@ -25,6 +35,9 @@ test: build
 
 test-asan: build-asan
 	ctest --preset asan
+
+test-tsan: build-tsan
+	ctest --preset tsan
 
 clean:
 	rm -rf build build-asan
