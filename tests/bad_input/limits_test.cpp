@@ -7,8 +7,11 @@
 namespace mpm::test {
 namespace {
 
-// The first task of the paper's 2-link hard set: A* needs tens of thousands of expansions.
-const char kTask[] = "plan --start 0,0 --goal -1.3989904785517048,0.5154175447295755 --json";
+// The first task of the paper's 2-link hard set, which has no path with the default scene's
+// capsule links: with the L1 heuristic A* explores tens of thousands of configurations
+// before it knows (the prefix heuristic would prove it after one expansion).
+const char kTask[] =
+    "plan --start 0,0 --goal -1.3989904785517048,0.5154175447295755 --heuristic l1 --json";
 
 nlohmann::json planWith(const std::string& limit, int exit_code) {
   const std::string out = tempPath("limits_plan.json");
