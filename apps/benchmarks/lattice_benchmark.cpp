@@ -32,7 +32,9 @@ const char kUsage[] =
     "  --first N: only the first N tasks of FILE\n"
     "  LIST: comma-separated from astar, wastarW (W >= 1, e.g. wastar2, wastar5), lazy-astar\n"
     "        (default: astar,wastar2,wastar10,lazy-astar)\n"
-    "  --heuristic: cfg goals' heuristic, as mpm plan's (default prefix)\n";
+    "  --heuristic: cfg goals' heuristic, as mpm plan's (default prefix)\n"
+    "  --prefix-cells N: the prefix lattice's largest size (default 2^18; 2^24 covers three\n"
+    "        joints at 256 units)\n";
 
 struct PlannerSpec {
   std::string name;
@@ -51,7 +53,7 @@ int run(const std::vector<std::string>& argv) {
   std::set<std::string> valued = {"count",           "seed",       "units",
                                   "checks-per-step", "kind",       "planners",
                                   "tasks",           "time-limit", "first",
-                                  "heuristic"};
+                                  "heuristic",       "prefix-cells"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {});
   const int count = static_cast<int>(args.integer("count", 200, 1, 1000000));
@@ -95,6 +97,8 @@ int run(const std::vector<std::string>& argv) {
   LatticePlannerOptions base;
   base.problem.checks_per_step = checks;
   base.problem.prefix_heuristic = heuristic == "prefix";
+  base.problem.prefix_cells = static_cast<std::size_t>(
+      args.integer("prefix-cells", static_cast<long>(base.problem.prefix_cells), 1, 1L << 31));
 
   // The tasks, and the optimum of each where known (A* at w = 1 otherwise).
   std::vector<TaskRecord> tasks;

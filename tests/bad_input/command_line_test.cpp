@@ -58,6 +58,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"stray_argument", "cspace --out {out}.png extra", 2, {"unexpected argument 'extra'"}},
         BadInput{"unknown_planner", "plan --start 0,0 --goal 1,1 --planner rrt", 2,
                  {"--planner: unknown planner 'rrt'"}},
+        BadInput{"unknown_heuristic", "plan --start 0,0 --goal 1,1 --heuristic manhattan", 2,
+                 {"--heuristic: 'manhattan' is not prefix or l1"}},
         BadInput{"unknown_renderer", "render --renderer opengl --out {out}.png", 2,
                  {"--renderer: expected auto, mujoco or 2d, got 'opengl'"}},
         BadInput{"unknown_format", "render --out {out}.jpg", 2,
