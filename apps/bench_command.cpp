@@ -195,7 +195,15 @@ int runBench(const std::vector<std::string>& argv) {
     if (task.optimal_cost) {
       benchmark.addExperimentParameter("optimal_cost", "REAL", ompl::toString(*task.optimal_cost));
     }
-    for (const PlannerSpec& spec : specs) benchmark.addPlanner(makePlanner(spec, si));
+    for (const PlannerSpec& spec : specs) {
+      ompl::base::PlannerPtr planner = makePlanner(spec, si);
+      // The lattice planners keep the limit themselves, to the millisecond (OMPL's
+      // Benchmark polls its own clock every 0.1 s).
+      if (isLatticePlanner(spec) && !spec.params.count("time_limit")) {
+        planner->params().setParam("time_limit", ompl::toString(time_limit));
+      }
+      benchmark.addPlanner(planner);
+    }
     // Path costs in lattice units, the same measure for every planner: the L1 joint travel
     // of the path. The lattice planners report their raw cost themselves ("lattice_cost");
     // for the others it is OMPL's raw "solution length" (L1 travel in radians, as the

@@ -6,6 +6,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/String.h>
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -90,6 +91,8 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si) : ob::Planner(
                               &LatticePlanner::getMaxExpansions, "0:1000:100000000");
   declareParam<double>("max_memory_mb", this, &LatticePlanner::setMaxMemoryMb,
                        &LatticePlanner::getMaxMemoryMb, "0.:64.:65536.");
+  declareParam<double>("time_limit", this, &LatticePlanner::setTimeLimit,
+                       &LatticePlanner::getTimeLimit, "0.:1.:86400.");
   declareParam<bool>("prefix_heuristic", this, &LatticePlanner::setPrefixHeuristic,
                      &LatticePlanner::getPrefixHeuristic, "0,1");
   declareParam<bool>("export_tree", this, &LatticePlanner::setExportTree,
@@ -115,6 +118,14 @@ void LatticePlanner::setWeight(double weight) {
 }
 
 void LatticePlanner::setLazy(bool lazy) { lazy_ = lazy; }
+
+void LatticePlanner::setTimeLimit(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0.0) {
+    throw std::invalid_argument("time_limit must be a finite number of seconds >= 0, got " +
+                                ompl::toString(seconds));
+  }
+  time_limit_ = seconds;
+}
 
 void LatticePlanner::setUnits(int units) {
   if (units < 4 || units % 2 != 0) {
@@ -206,6 +217,9 @@ ob::PlannerStatus LatticePlanner::fail(ob::PlannerStatus status, SearchStatus se
 }
 
 ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& ptc) {
+  // The planner's own deadline: OMPL's Benchmark evaluates its time condition only every
+  // 0.1 s, which lets a run overshoot its limit by that much.
+  const auto begin = std::chrono::steady_clock::now();
   checkValidity();
   // Every solve plans from scratch (clear() also makes pis_ hand out the start again).
   clear();
@@ -366,7 +380,12 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   if (max_memory_mb_ > 0.0) {
     options.max_memory_bytes = static_cast<std::uint64_t>(max_memory_mb_ * kBytesPerMb);
   }
-  options.stop = [&ptc] { return ptc(); };
+  const double limit = time_limit_;
+  options.stop = [&ptc, begin, limit] {
+    return ptc() || (limit > 0.0 && std::chrono::duration<double>(
+                                        std::chrono::steady_clock::now() - begin)
+                                            .count() >= limit);
+  };
 
   start_key_ = problem.startKey(start_config);
   has_start_key_ = true;

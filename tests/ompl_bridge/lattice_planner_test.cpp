@@ -220,6 +220,7 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
                                                                    {"max_expansions", "12345"},
                                                                    {"max_memory_mb", "512"},
                                                                    {"prefix_heuristic", "0"},
+                                                                   {"time_limit", "2.5"},
                                                                    {"export_tree", "0"}};
   std::vector<std::string> names;
   planner.params().getParamNames(names);
@@ -463,6 +464,21 @@ TEST_F(LatticePlannerTest, ExpansionLimitIsATimeoutWithItsOwnStatus) {
   planner_->getPlannerData(data);
   EXPECT_EQ(data.properties["lattice_exhausted BOOLEAN"], "0");
   EXPECT_EQ(data.properties["search_status VARCHAR"], "expansion_limit");
+}
+
+// The planner's own time limit stops the search whatever the termination condition says:
+// a limit far below the set-up time stops it at the first check, before any expansion.
+TEST_F(LatticePlannerTest, OwnTimeLimitStopsTheSearch) {
+  const auto si = makeSpaceInformation(defaultScene());
+  auto ss = cfgSetup(si, test::kStart, test::kCfgGoal);
+  planner_->setTimeLimit(1e-9);
+  EXPECT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::TIMEOUT);
+  EXPECT_EQ(planner_->searchStatus(), SearchStatus::kTimeout);
+  EXPECT_EQ(planner_->searchStats().expansions, 0u);
+  EXPECT_THROW(planner_->setTimeLimit(-1.0), std::invalid_argument);
+  EXPECT_THROW(planner_->setTimeLimit(std::nan("")), std::invalid_argument);
+  planner_->setTimeLimit(0.0);  // off: the same task is solved
+  EXPECT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION);
 }
 
 // The exported tree: one parent edge into every state but the start, and following them

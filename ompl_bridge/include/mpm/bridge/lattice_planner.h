@@ -80,6 +80,11 @@ class LatticePlanner : public ompl::base::Planner {
   /// Cfg goals: the prefix-distance heuristic (default) or, off, the plain L1 distance;
   /// the same optimal costs either way (docs/DESIGN.md).
   void setPrefixHeuristic(bool on) { prefix_heuristic_ = on; }
+  /// Seconds from solve()'s call after which the search stops (TIMEOUT), besides the
+  /// termination condition; 0 (default): only the condition. `mpm bench` sets it to its
+  /// --time-limit, because OMPL's Benchmark checks its clock only every 0.1 s.
+  void setTimeLimit(double seconds);
+  double getTimeLimit() const { return time_limit_; }
   bool getPrefixHeuristic() const { return prefix_heuristic_; }
   /// GoalState goals: a lattice configuration within this joint-space distance (radians,
   /// si->distance) of the goal ends the search; 0: the nearest lattice configuration.
@@ -114,6 +119,7 @@ class LatticePlanner : public ompl::base::Planner {
   std::string cost_model_ = "unit";
   double smoothness_ = 1.0;
   bool prefix_heuristic_ = true;
+  double time_limit_ = 0.0;
   double goal_tolerance_ = 0.0;
   std::uint64_t max_expansions_ = 0;
   double max_memory_mb_ = 0.0;
