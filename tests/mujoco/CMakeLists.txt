@@ -1,6 +1,7 @@
 add_executable(mujoco_tests
   checker_pool_test.cpp
   collision_checker_test.cpp
+  geometric_truth_test.cpp
   planar_arm_checker_test.cpp
   plan_replay_test.cpp
   prefix_collision_test.cpp
