@@ -42,6 +42,16 @@ TEST(TaskGenerator, SameSeedSameTasks) {
   }
 }
 
+// An arm in contact everywhere (a disc over its base) is an error, not an endless loop.
+TEST(TaskGenerator, ArmCollidingEverywhereIsAnError) {
+  const Lattice lattice(16, ranges(2));
+  test::ToyArm arm({1.0, 1.0}, {{0.0, 0.0, 0.3}});
+  TaskGeneratorOptions options;
+  options.count = 1;
+  EXPECT_THROW(generateTasks(lattice, arm, {arm.reachFromJoint(), {0, 0}}, options),
+               std::runtime_error);
+}
+
 // --solvable keeps exactly the tasks an exhaustive brute-force search can solve, with their
 // optimal cost.
 TEST(TaskGenerator, SolvableKeepsOnlySolvableTasks) {

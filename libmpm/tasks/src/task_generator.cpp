@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "portable_random.h"
 
@@ -12,15 +13,21 @@ namespace {
 /// Expansions of the search from the goal that tells a goal in a small pocket.
 constexpr std::uint64_t kPocketExpansions = 200000;
 
+/// Draws without a free configuration after which the arm is taken to collide everywhere.
+constexpr int kMaxDraws = 1000000;
+
 LatticeConfig randomFreeConfig(std::mt19937_64& rng, const Lattice& lattice,
                                LatticeProblem& problem) {
   LatticeConfig c(lattice.dof());
-  do {
+  for (int draw = 0; draw < kMaxDraws; ++draw) {
     for (std::size_t i = 0; i < c.size(); ++i) {
       c[i] = detail::uniformInt(rng, lattice.minIndex(i), lattice.maxIndex(i));
     }
-  } while (!problem.isFree(c));
-  return c;
+    if (problem.isFree(c)) return c;
+  }
+  throw std::runtime_error("no collision-free configuration in " + std::to_string(kMaxDraws) +
+                           " random draws: the arm seems to be in contact everywhere (a link "
+                           "touching the floor or a fixed geom, say)");
 }
 
 }  // namespace
@@ -51,6 +58,10 @@ std::vector<TaskRecord> generateTasks(const Lattice& lattice, ArmChecker& checke
   LatticePlannerOptions planner;
   planner.problem.checks_per_step = options.checks_per_step;
   planner.search.weight = options.search_weight;
+  // The L1 heuristic, as when the committed sets were made: "hardest" ranks tasks by its A*
+  // expansions, the pocket check's budget is in its expansions, and the same options must
+  // keep giving the same bytes.
+  planner.problem.prefix_heuristic = false;
   // A configuration-validity oracle that shares nothing with the searches below.
   LatticeProblem oracle(lattice, checker, ConfigurationGoal{LatticeConfig(lattice.dof(), 0)},
                         planner.problem, 1.0);
