@@ -14,8 +14,13 @@ import common as c
 NAME = "6_sampling_planners"
 PLANNERS = ("lattice-astar,lattice-wastar:weight=2,lattice-lazy-astar,"
             "rrtconnect,rrt,prm,lazyprm,rrtstar,bitstar")
+# PRM and LazyPRM before RRT* and BIT*, which leave their objective in the task's problem
+# definition (docs/BENCHMARK.md).
 # (set, tasks, seconds a run): RRT* and BIT* use every run's whole time limit, so tasks x limit
 # sets the duration; this default is ~1 hour on a 2-core machine.
+# BIT*'s set-up draws goal states until the goal's maxSampleCount(), 2^32 - 1 for an xy
+# goal region, so it never starts on xy tasks (docs/BENCHMARK.md).
+NOT_FOR_XY = {"bitstar"}
 SETS = "arm2_cfg_hard:30:5,arm2_xy_hard:30:5,arm3_cfg:20:10,arm4_cfg:10:20"
 
 
@@ -32,7 +37,7 @@ def main():
     planners = args.planners.split(",")
     sets = [(s, int(n), float(t)) for s, n, t in (x.split(":") for x in args.sets.split(","))]
     if args.quick:
-        planners = ["lattice-astar", "rrtconnect", "prm"]
+        planners = ["lattice-astar", "rrtconnect", "prm", "bitstar"]
         sets = [("arm2_cfg_hard", 2, 2.0), ("arm2_xy_hard", 1, 2.0)]
     ctx = c.start(NAME, args)
     bench_dir = args.bench_dir or os.path.join(ctx.build, "experiments", NAME + (
@@ -47,8 +52,14 @@ def main():
         if any(r["set"] == s for r in runs.rows):
             continue
         tasks = c.task_set(s)
+        mine = planners
+        if any(t.kind == "xy" for t in tasks.tasks):
+            mine = [x for x in planners if x.split(":")[0] not in NOT_FOR_XY]
+            if mine != planners:
+                ctx.note("%s: without %s (xy goals)" % (s, ", ".join(
+                    x for x in planners if x not in mine)))
         out = os.path.join(bench_dir, s)
-        for r in c.bench(ctx, tasks, planners, limit, out, first=n):
+        for r in c.bench(ctx, tasks, mine, limit, out, first=n):
             r["set"] = s
             r["limit_s"] = limit
             runs.add(r)

@@ -1,5 +1,7 @@
 #include "bench/planner_specs.h"
 
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
@@ -29,6 +31,7 @@
 namespace mpm::apps {
 namespace {
 
+namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Factory = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr&)>;
 
@@ -36,6 +39,33 @@ template <typename P>
 Factory make() {
   return [](const ompl::base::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
 }
+
+// OMPL 1.5.2's BIT* and Informed RRT* sample the informed set of the problem's objective,
+// and the path-length objective's direct sampler knows only RealVector, SE2 and SE3 spaces:
+// on ours (SO2 x bounded reals) they throw before planning. The same objective with
+// rejection sampling, which works on any space, lets them run.
+class AnySpacePathLength : public ob::PathLengthOptimizationObjective {
+ public:
+  using PathLengthOptimizationObjective::PathLengthOptimizationObjective;
+  ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
+                                                  unsigned int max_calls) const override {
+    return std::make_shared<ob::RejectionInfSampler>(pdef, max_calls);
+  }
+};
+
+// P with that objective installed where the problem has none, as P itself would install
+// the plain path-length objective (BIT* writes its default into the problem definition).
+template <typename P>
+class WithAnySpaceInformedSampling : public P {
+ public:
+  using P::P;
+  void setup() override {
+    if (this->pdef_ && !this->pdef_->hasOptimizationObjective()) {
+      this->pdef_->setOptimizationObjective(std::make_shared<AnySpacePathLength>(this->si_));
+    }
+    P::setup();
+  }
+};
 
 // The lattice variants are LatticePlanner with preset parameters; any of them can still be
 // overridden from the list ("lattice-wastar:weight=5").
@@ -60,12 +90,12 @@ const std::map<std::string, Factory>& registry() {
       {"lazyrrt", make<og::LazyRRT>()},
       {"trrt", make<og::TRRT>()},
       {"rrtstar", make<og::RRTstar>()},
-      {"informedrrtstar", make<og::InformedRRTstar>()},
+      {"informedrrtstar", make<WithAnySpaceInformedSampling<og::InformedRRTstar>>()},
       {"prm", make<og::PRM>()},
       {"prmstar", make<og::PRMstar>()},
       {"lazyprm", make<og::LazyPRM>()},
       {"lazyprmstar", make<og::LazyPRMstar>()},
-      {"bitstar", make<og::BITstar>()},
+      {"bitstar", make<WithAnySpaceInformedSampling<og::BITstar>>()},
       {"fmt", make<og::FMT>()},
       {"kpiece", make<og::KPIECE1>()},
       {"bkpiece", make<og::BKPIECE1>()},
