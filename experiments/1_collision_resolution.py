@@ -38,8 +38,8 @@ def main():
 
     runs = c.Runs(ctx, ["checks", "task"])
     total = len(checks) * len(tasks.tasks)
-    for C in checks:
-        for t in tasks.tasks:
+    for t in tasks.tasks:  # every C of a task in a row: the machine's load drifts slowly
+        for C in checks:
             if runs.has(checks=C, task=t.id):
                 continue
             plan_file = ctx.tmp("plans", "c%d_task%d.json" % (C, t.id))

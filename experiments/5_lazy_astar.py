@@ -41,8 +41,8 @@ def main():
     runs = c.Runs(ctx, ["set", "planner", "task"])
     total = 2 * sum(len(ts.tasks) for _, ts, _, _ in loaded)
     for links, ts, w, limit in loaded:
-        for planner in ("astar", "lazy-astar"):
-            for t in ts.tasks:
+        for t in ts.tasks:  # both planners on a task in a row: the machine's load drifts
+            for planner in ("astar", "lazy-astar"):
                 if not runs.has(set=ts.label, planner=planner, task=t.id):
                     row = {"set": ts.label, "links": links}
                     row.update(c.plan(ctx, ts, t, planner=planner, weight=w, time_limit=limit,

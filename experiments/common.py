@@ -513,12 +513,13 @@ def solved_curve(ax, times, total, limit, label):
 
 def sweep(ctx, runs, sets, weights, planner="astar", time_limit=60.0, memory_limit=None):
     """`mpm plan` on every task of every set at every weight, recorded in `runs` (keyed by
-    set, weight, task)."""
+    set, weight, task). The weights of one task run one after the other, so that the load
+    of the shared machine, which drifts over minutes, weighs on every weight alike."""
     total = sum(len(s.tasks) for s in sets) * len(weights)
     done = 0
     for s in sets:
-        for w in weights:
-            for t in s.tasks:
+        for t in s.tasks:
+            for w in weights:
                 done += 1
                 if runs.has(set=s.label, weight=w, task=t.id):
                     continue
