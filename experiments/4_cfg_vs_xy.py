@@ -5,8 +5,6 @@
 WA* at w = 1 ... 100 on arm2_cfg_hard and arm2_xy_hard (each the 200 hardest of 5000 random
 2-link tasks): mean runtime, expansions and path cost over the optimum, by weight.
 """
-import os
-
 import common as c
 
 NAME = "4_cfg_vs_xy"
@@ -21,9 +19,6 @@ def main():
     p.add_argument("--xy-tasks", default="arm2_xy_hard")
     p.add_argument("--first", type=int, default=None, help="only the first N tasks of each")
     p.add_argument("--weights", default=WEIGHTS, help="default " + WEIGHTS)
-    p.add_argument("--cfg-runs", default=None,
-                   help="take the cfg runs from this runs.csv of experiment 2 (same tasks, "
-                        "weights and options) instead of running them again")
     args = p.parse_args()
     weights = c.floats(args.weights)
     if args.quick:
@@ -36,12 +31,6 @@ def main():
              ", ".join("%d of `%s`" % (len(s.tasks), s.label) for s in sets))
 
     runs = c.Runs(ctx, ["set", "weight", "task"])
-    if args.cfg_runs:
-        ids = {t.id for t in sets[0].tasks}
-        runs.adopt(args.cfg_runs, lambda r: r["set"] == sets[0].label and r["task"] in ids
-                   and r["weight"] in weights)
-        ctx.note("The cfg runs are those of `%s` (experiment 2)" % os.path.relpath(
-            os.path.abspath(args.cfg_runs), c.REPO))
     c.sweep(ctx, runs, sets, weights)
     tables = {s.label: c.by_weight([r for r in runs.rows if r["set"] == s.label], weights)
               for s in sets}

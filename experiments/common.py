@@ -359,15 +359,6 @@ class Runs:
             os.remove(self.file)
         self.done = {self._key(r) for r in self.rows}
 
-    def adopt(self, path, keep):
-        """Takes the rows of another run's runs.csv for which keep(row) holds, instead of
-        running them again; rows already here win."""
-        with open(path) as f:
-            for row in csv.DictReader(f):
-                row = {k: parse(v) for k, v in row.items()}
-                if keep(row) and self._key(row) not in self.done:
-                    self.add(row)
-
     def _key(self, row):
         return tuple(str(row[k]) for k in self.key)
 
@@ -513,12 +504,16 @@ def solved_curve(ax, times, total, limit, label):
 
 def sweep(ctx, runs, sets, weights, planner="astar", time_limit=60.0, memory_limit=None):
     """`mpm plan` on every task of every set at every weight, recorded in `runs` (keyed by
-    set, weight, task). The weights of one task run one after the other, so that the load
-    of the shared machine, which drifts over minutes, weighs on every weight alike."""
+    set, weight, task). Task i of every set at every weight, then task i + 1: the load of
+    the shared machine drifts over minutes, and this way it weighs on every weight and every
+    set alike."""
     total = sum(len(s.tasks) for s in sets) * len(weights)
     done = 0
-    for s in sets:
-        for t in s.tasks:
+    for i in range(max(len(s.tasks) for s in sets)):
+        for s in sets:
+            if i >= len(s.tasks):
+                continue
+            t = s.tasks[i]
             for w in weights:
                 done += 1
                 if runs.has(set=s.label, weight=w, task=t.id):
