@@ -37,7 +37,7 @@ def main():
     planners = args.planners.split(",")
     sets = [(s, int(n), float(t)) for s, n, t in (x.split(":") for x in args.sets.split(","))]
     if args.quick:
-        planners = ["lattice-astar", "rrtconnect", "prm", "bitstar"]
+        planners = ["lattice-astar", "rrtconnect", "prm", "rrtstar", "bitstar"]
         sets = [("arm2_cfg_hard", 2, 2.0), ("arm2_xy_hard", 1, 2.0)]
     ctx = c.start(NAME, args)
     bench_dir = args.bench_dir or os.path.join(ctx.build, "experiments", NAME + (

@@ -24,6 +24,7 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <functional>
 #include <sstream>
+#include <typeinfo>
 
 #include "cli/arguments.h"
 #include "mpm/bridge/lattice_planner.h"
@@ -53,15 +54,20 @@ class AnySpacePathLength : public ob::PathLengthOptimizationObjective {
   }
 };
 
-// P with that objective installed where the problem has none, as P itself would install
-// the plain path-length objective (BIT* writes its default into the problem definition).
+// P with that objective where the problem has none or OMPL's plain path-length one (which
+// P would install itself, and which RRT*, run before P on the same task, leaves there).
 template <typename P>
 class WithAnySpaceInformedSampling : public P {
  public:
   using P::P;
   void setup() override {
-    if (this->pdef_ && !this->pdef_->hasOptimizationObjective()) {
-      this->pdef_->setOptimizationObjective(std::make_shared<AnySpacePathLength>(this->si_));
+    if (this->pdef_) {
+      const ob::OptimizationObjectivePtr& given = this->pdef_->getOptimizationObjective();
+      if (!given || typeid(*given) == typeid(ob::PathLengthOptimizationObjective)) {
+        auto objective = std::make_shared<AnySpacePathLength>(this->si_);
+        if (given) objective->setCostThreshold(given->getCostThreshold());
+        this->pdef_->setOptimizationObjective(objective);
+      }
     }
     P::setup();
   }
