@@ -8,6 +8,7 @@ travel over delta) before and after OMPL's simplification, over the optimum wher
 set records one, else over the best raw path any planner found for the task.
 """
 import os
+import shutil
 
 import common as c
 
@@ -59,7 +60,13 @@ def main():
                 ctx.note("%s: without %s (xy goals)" % (s, ", ".join(
                     x for x in planners if x not in mine)))
         out = os.path.join(bench_dir, s)
-        for r in c.bench(ctx, tasks, mine, limit, out, first=n):
+        if os.path.isdir(out):
+            shutil.rmtree(out)  # old logs would be merged into the database
+        rows, crashed = c.bench(ctx, tasks, mine, limit, out, first=n)
+        if crashed:
+            ctx.note("%s: the bench process crashed on every try on tasks %s (left out)" % (
+                s, ", ".join(str(t) for t in crashed)))
+        for r in rows:
             r["set"] = s
             r["limit_s"] = limit
             runs.add(r)

@@ -297,21 +297,33 @@ def replay(ctx, tasks, plan_file, substeps=64):
 
 
 def bench(ctx, tasks, planners, time_limit, out, first=None, checks=8, memory_limit=None,
-          extra=()):
-    """`mpm bench --no-report` then `mpm report --no-pdf` into `out`; returns the runs of
-    out/results.db as dicts (planner, task, time, solved, costs, ...)."""
+          retries=2):
+    """`mpm bench --no-report`, one process per task (`--shard i/N`), then `mpm report
+    --no-pdf` into `out`. Returns the runs of out/results.db as dicts (planner, task, time,
+    solved, costs, ...) and the tasks whose process crashed on every try: one OMPL planner
+    crash (BIT* 1.5.2 sometimes dies in publishSolution) then costs one task, not the set."""
+    n = min(first or len(tasks.tasks), len(tasks.tasks))
     cmd = [ctx.mpm, "bench", "--tasks", tasks.path, "--planners", ",".join(planners),
            "--time-limit", repr(time_limit), "--checks-per-step", str(checks), "--no-report",
-           "--out", out, *extra]
+           "--out", out, "--first", str(n)]
     if tasks.path.endswith(".scen"):
         cmd += tasks.scene_args
-    if first:
-        cmd += ["--first", str(first)]
     if memory_limit:
         cmd += ["--memory-limit", str(memory_limit)]
-    run(cmd)
+    crashed = []
+    for i in range(n):
+        for attempt in range(retries + 1):
+            r = subprocess.run(cmd + ["--shard", "%d/%d" % (i, n)], capture_output=True, text=True)
+            if r.returncode == 0:
+                break
+            if r.returncode > 0:
+                sys.exit("command failed (exit %d): %s\n%s" % (r.returncode, " ".join(
+                    shlex.quote(x) for x in cmd), r.stderr.strip()))
+        else:
+            crashed.append(tasks.tasks[i].id)
+        progress(ctx, i + 1, n, "tasks of " + tasks.label)
     run([ctx.mpm, "report", out, "--no-pdf"])
-    return bench_runs(os.path.join(out, "results.db"))
+    return bench_runs(os.path.join(out, "results.db")), crashed
 
 
 def bench_runs(db):
