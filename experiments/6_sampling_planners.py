@@ -18,11 +18,14 @@ PLANNERS = ("lattice-astar,lattice-wastar:weight=2,lattice-lazy-astar,"
 # PRM and LazyPRM before RRT* and BIT*, which leave their objective in the task's problem
 # definition (docs/BENCHMARK.md).
 # (set, tasks, seconds a run): RRT* and BIT* use every run's whole time limit, so tasks x limit
-# sets the duration; this default is ~1 hour on a 2-core machine.
+# sets the duration; this default is ~30 minutes on a 2-core machine.
 # BIT*'s set-up draws goal states until the goal's maxSampleCount(), 2^32 - 1 for an xy
 # goal region, so it never starts on xy tasks (docs/BENCHMARK.md).
 NOT_FOR_XY = {"bitstar"}
-SETS = "arm2_cfg_hard:30:5,arm2_xy_hard:30:5,arm3_cfg:20:10,arm4_cfg:10:20"
+SETS = "arm2_cfg_hard:30:2,arm2_xy_hard:30:2,arm3_cfg:20:5,arm4_cfg:10:10"
+# OMPL 1.5.2's BIT* sometimes segfaults in publishSolution: it runs in processes of its own,
+# so that a crash loses its run only, not the other planners' runs of that task.
+FRAGILE = {"bitstar"}
 
 
 def main():
@@ -59,13 +62,19 @@ def main():
             if mine != planners:
                 ctx.note("%s: without %s (xy goals)" % (s, ", ".join(
                     x for x in planners if x not in mine)))
-        out = os.path.join(bench_dir, s)
-        if os.path.isdir(out):
-            shutil.rmtree(out)  # old logs would be merged into the database
-        rows, crashed = c.bench(ctx, tasks, mine, limit, out, first=n)
-        if crashed:
-            ctx.note("%s: the bench process crashed on every try on tasks %s (left out)" % (
-                s, ", ".join(str(t) for t in crashed)))
+        groups = [[x for x in mine if x.split(":")[0] not in FRAGILE]]
+        groups += [[x] for x in mine if x.split(":")[0] in FRAGILE]
+        rows = []
+        for k, group in enumerate(g for g in groups if g):
+            out = os.path.join(bench_dir, s, str(k))
+            if os.path.isdir(out):
+                shutil.rmtree(out)  # old logs would be merged into the database
+            got, crashed = c.bench(ctx, tasks, group, limit, out, first=n)
+            rows += got
+            if crashed:
+                ctx.note("%s, %s: the bench process crashed on every try (3) on tasks %s: "
+                         "those runs are missing" % (s, ",".join(group), ", ".join(
+                             str(t) for t in crashed)))
         for r in rows:
             r["set"] = s
             r["limit_s"] = limit
