@@ -11,7 +11,7 @@ NAME = "3_link_count"
 BUDGETS = "1,10,60,300"
 # The default slice keeps the full run within about 1-2 hours on a 2-core machine (every
 # 4-link task that no weight solves costs the whole budget); widen it with the flags.
-DEFAULTS = {"arm3_cfg": ("1,2,5,10,100", 100), "arm4_cfg": ("2,10,100", 10)}
+DEFAULTS = {"arm3_cfg": ("1,2,5,10,100", 100), "arm4_cfg": ("2,10,100", 20)}
 PAPER = {"arm3_cfg": "within 1 s: 40-65 % (by w); with longer budgets 90-100 %; slowest w = 1 "
                      "task ~280 s (100 solvable random tasks)",
          "arm4_cfg": "w = 1: not all within 300 s; all within 300 s only at large w"}

@@ -138,8 +138,9 @@ def commit():
     def git(*a):
         return subprocess.run(["git", "-C", REPO, *a], capture_output=True, text=True).stdout
     head = git("rev-parse", "--short", "HEAD").strip() or "unknown"
-    # Output folders do not count: a full run writes into docs/results while it runs.
-    dirty = git("status", "--porcelain", "--", ".", ":!docs/results").strip()
+    # Documentation does not count: a full run writes into docs/results while it runs, and
+    # docs/RESULTS.md is written beside it.
+    dirty = git("status", "--porcelain", "--", ".", ":!docs").strip()
     return head + (" (plus uncommitted changes)" if dirty else "")
 
 
