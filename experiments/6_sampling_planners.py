@@ -71,6 +71,10 @@ def main():
                 shutil.rmtree(out)  # old logs would be merged into the database
             got, crashed = c.bench(ctx, tasks, group, limit, out, first=n)
             rows += got
+            # A crashed run counts as unsolved, under the name its planner logs with.
+            name = got[0]["planner"] if got and len(group) == 1 else ",".join(group)
+            rows += [{"planner": name, "task": t, "time_s": None, "solved": False,
+                      "status": "crashed"} for t in crashed]
             if crashed:
                 ctx.note("%s, %s: the bench process crashed on every try (3) on tasks %s: "
                          "those runs are missing" % (s, ",".join(group), ", ".join(
@@ -100,10 +104,11 @@ def main():
             solved = [r for r in mine if r["solved"]]
 
             def rel(key):
-                return c.mean([c.ratio(r[key], r["optimal"] or best.get(r["task"]))
+                return c.mean([c.ratio(r[key], r.get("optimal") or best.get(r["task"]))
                                for r in solved])
             table.append({
                 "set": s, "planner": name, "runs": len(mine),
+                "crashed": sum(1 for r in mine if r.get("status") == "crashed"),
                 "solved": 100.0 * len(solved) / len(mine) if mine else None,
                 "median_s": c.median([r["time_s"] for r in mine]),
                 "mean_s": c.mean([r["time_s"] for r in mine]),
@@ -111,7 +116,7 @@ def main():
                 "cost": c.mean([r["cost"] for r in solved]),
                 "simplified": c.mean([r["simplified_cost"] for r in solved]),
                 "cost_ratio": rel("cost"), "simplified_ratio": rel("simplified_cost"),
-                "reference": "optimum" if any(r["optimal"] for r in mine) else "best found",
+                "reference": "optimum" if any(r.get("optimal") for r in mine) else "best found",
                 "limit": limit})
             c.solved_curve(axes[0][k], [r["time_s"] for r in solved], len(mine), limit, name)
         axes[0][k].set_title("%s: %d tasks, %g s a run" % (s, n, limit))
@@ -129,7 +134,8 @@ def main():
         ax.set_title(s)
         ax.legend(fontsize=7)
     md = c.write_table(ctx, "planners", [
-        ("set", "set"), ("planner", "planner"), ("runs", "runs"), ("solved %", "solved"),
+        ("set", "set"), ("planner", "planner"), ("runs", "runs"), ("crashed", "crashed"),
+        ("solved %", "solved"),
         ("median s", "median_s"), ("mean s", "mean_s"), ("p90 s", "p90_s"),
         ("raw cost", "cost"), ("simplified cost", "simplified"),
         ("raw / reference", "cost_ratio"), ("simplified / reference", "simplified_ratio"),
