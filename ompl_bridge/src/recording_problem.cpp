@@ -37,10 +37,22 @@ double RecordingProblem::heuristic(StateKey state) {
   return heuristic_ ? heuristic_(state) : inner_.heuristic(state);
 }
 
+namespace {
+// One heap node per entry (next pointer, key, parent) and one bucket pointer each.
+constexpr std::size_t kNode = sizeof(void*) + 2 * sizeof(StateKey);
+// More successors than one expansion of any lattice has (2 per joint, at most 16 joints).
+constexpr std::size_t kMaxSuccessors = 32;
+}  // namespace
+
 std::size_t RecordingProblem::memoryBytes() const {
-  // One heap node per entry (next pointer, key, parent) and one bucket pointer each.
-  constexpr std::size_t kNode = sizeof(void*) + 2 * sizeof(StateKey);
   return inner_.memoryBytes() + parents_.size() * kNode + parents_.bucket_count() * sizeof(void*);
+}
+
+std::size_t RecordingProblem::memoryGrowthBound() const {
+  // New nodes, and a rehash that doubles the buckets.
+  const std::size_t tree =
+      record_tree_ ? kMaxSuccessors * kNode + parents_.bucket_count() * sizeof(void*) : 0;
+  return inner_.memoryGrowthBound() + tree;
 }
 
 }  // namespace mpm::bridge

@@ -32,6 +32,7 @@ class RecordingProblem : public SearchProblem {
   bool isGoal(StateKey state) override;
   double heuristic(StateKey state) override;
   std::size_t memoryBytes() const override;
+  std::size_t memoryGrowthBound() const override;
 
   /// child -> parent for every state the search reached through an edge.
   const std::unordered_map<StateKey, StateKey>& parents() const { return parents_; }

@@ -46,9 +46,10 @@ TEST(Limits, MemoryLimitGivesMemoryLimit) {
     const auto j = planWith("--memory-limit 1 --planner " + planner, 6);
     EXPECT_EQ(j["status"], "memory_limit") << planner;
     EXPECT_EQ(j["message"], "stopped by the memory limit");
-    // Stopped at the first check past the limit: over 1 MiB, by at most one doubling.
-    EXPECT_GT(j["stats"]["memory_bytes"].get<double>(), 1048576.0);
-    EXPECT_LT(j["stats"]["memory_bytes"].get<double>(), 3 * 1048576.0);
+    // Stopped before the next growth would pass the limit: never over it, and not far
+    // below it either (the next doubling would have passed it).
+    EXPECT_LE(j["stats"]["memory_bytes"].get<double>(), 1048576.0);
+    EXPECT_GT(j["stats"]["memory_bytes"].get<double>(), 1048576.0 / 4);
   }
 }
 

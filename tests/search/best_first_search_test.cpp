@@ -893,7 +893,8 @@ TEST(BestFirstSearchLimits, MemoryLimit) {
     grid.resetCounters();
     const SearchResult small = bestFirstSearch(grid, grid.start(), options);
     EXPECT_EQ(small.status, SearchStatus::kMemoryLimit);
-    EXPECT_GT(small.stats.memory_bytes, options.max_memory_bytes);
+    // Stopped before a growth would pass the limit: never over it.
+    EXPECT_LE(small.stats.memory_bytes, options.max_memory_bytes);
     EXPECT_GT(small.stats.expansions, 1000u);
     EXPECT_LT(small.stats.expansions, 40000u);
     expectConsistentStats(grid, small, lazy);

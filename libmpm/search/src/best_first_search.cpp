@@ -101,7 +101,12 @@ class Search {
       if (stats_.expansions >= options_.max_expansions) return SearchStatus::kExpansionLimit;
       const std::uint64_t held = bytes();
       stats_.memory_bytes = std::max(stats_.memory_bytes, held);
-      if (held > options_.max_memory_bytes) return SearchStatus::kMemoryLimit;
+      // Also stop if the expansion could grow a container past the limit: the limit then
+      // bounds what the search ever holds, not only what it held at the last check.
+      if (held > options_.max_memory_bytes ||
+          held + growthBound() > options_.max_memory_bytes) {
+        return SearchStatus::kMemoryLimit;
+      }
       if (options_.stop && options_.stop()) return SearchStatus::kTimeout;
       if (!expand(state)) return SearchStatus::kMemoryLimit;
     }
@@ -219,6 +224,13 @@ class Search {
   void push(OpenEntry entry) {
     entry.seq = stats_.generated++;
     open_.push(entry);
+  }
+
+  /// At most how much bytes() grows in one expansion: as many new states and open entries
+  /// as the largest successor list so far allows (the successor buffer's capacity).
+  std::uint64_t growthBound() const {
+    const std::size_t k = std::max<std::size_t>(successors_.capacity(), 1);
+    return table_.growthBytes(k) + open_.growthBytes(k) + problem_.memoryGrowthBound();
   }
 
   /// The search's containers plus whatever the problem holds for it (its caches), so that a

@@ -8,6 +8,7 @@
 // (rare with a consistent heuristic on a lattice) that is popped and discarded in O(1)
 // after the heap's O(log n). One entry type and one heap serve both variants.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <new>
@@ -64,6 +65,12 @@ class OpenList {
   bool empty() const { return heap_.size() == 1; }
   std::size_t size() const { return heap_.size() - 1; }
   std::size_t bytes() const { return heap_.capacity() * sizeof(OpenEntry); }
+  /// At most how much bytes() grows with `extra` more entries (one doubling).
+  std::size_t growthBytes(std::size_t extra) const {
+    return heap_.size() + extra > heap_.capacity()
+               ? std::max(heap_.capacity(), extra) * sizeof(OpenEntry)
+               : 0;
+  }
   /// Precondition: !empty().
   const OpenEntry& top() const { return heap_[1]; }
 

@@ -44,6 +44,10 @@ class LatticeProblem : public SearchProblem {
   double heuristic(StateKey state) override;
   /// The vertex and edge cache (its capacity).
   std::size_t memoryBytes() const override;
+  /// One expansion records at most its successors' and their moves' end configurations.
+  std::size_t memoryGrowthBound() const override {
+    return vertices_.growthBytes(2 * static_cast<std::size_t>(lattice_.numActions()));
+  }
 
   /// The key of a configuration reached by no move (the start).
   StateKey startKey(const LatticeConfig& config) const;

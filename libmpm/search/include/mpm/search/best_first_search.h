@@ -33,8 +33,9 @@ struct SearchOptions {
   bool lazy = false;    ///< Lazy (Weighted) A*
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
   /// Bound on the bytes the search's containers and the problem's caches hold (by capacity,
-  /// as stats.memory_bytes reports them), checked before every expansion; the expansion
-  /// before the check may overshoot it by one doubling of a container.
+  /// as stats.memory_bytes reports them), checked before every expansion together with how
+  /// much that expansion could add (SearchProblem::memoryGrowthBound), so it is never
+  /// exceeded, except by the containers the search starts with (~100 KB) if it is smaller.
   std::uint64_t max_memory_bytes = std::numeric_limits<std::uint64_t>::max();
   /// Polled before every expansion; returning true ends the search with kTimeout.
   std::function<bool()> stop;

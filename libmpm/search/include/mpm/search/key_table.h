@@ -11,6 +11,7 @@
 // Records are addressed by index, stable for the table's life; references are not (the
 // record vector reallocates as it grows), so hold an index across an insertion.
 
+#include <algorithm>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -79,6 +80,16 @@ class KeyTable {
   /// Bytes held (capacity, not size: that is what the allocator has handed out).
   std::size_t bytes() const {
     return records_.capacity() * sizeof(Record) + slots_.capacity() * sizeof(Slot);
+  }
+  /// At most how much bytes() grows when `extra` more records are inserted (at most one
+  /// doubling of each vector, for extra <= size()).
+  std::size_t growthBytes(std::size_t extra) const {
+    std::size_t add = 0;
+    if (records_.size() + extra > records_.capacity()) {
+      add += std::max(records_.capacity(), extra) * sizeof(Record);
+    }
+    if (2 * (records_.size() + extra) > slots_.size()) add += slots_.size() * sizeof(Slot);
+    return add;
   }
 
  private:

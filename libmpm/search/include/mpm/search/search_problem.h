@@ -41,6 +41,10 @@ class SearchProblem {
   /// Bytes the problem holds on the search's behalf (caches of collision results and the
   /// like); counted against SearchOptions::max_memory_bytes and in stats.memory_bytes.
   virtual std::size_t memoryBytes() const { return 0; }
+  /// At most how much memoryBytes() grows while the search expands one state (its
+  /// successors, their heuristics and edge checks), so that a memory limit can stop the
+  /// search before a growth would pass it rather than after.
+  virtual std::size_t memoryGrowthBound() const { return 0; }
 };
 
 }  // namespace mpm
