@@ -2,6 +2,7 @@
 add_library(mpm_cli STATIC
   cli/arguments.cpp
   cli/joint_values.cpp
+  cli/resident_memory.cpp
   cli/output_file.cpp
   cli/scene_options.cpp
   cli/task_files.cpp

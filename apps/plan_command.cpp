@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/arguments.h"
+#include "cli/resident_memory.h"
 #include "cli/exit_codes.h"
 #include "cli/joint_values.h"
 #include "cli/output_file.h"
@@ -42,7 +43,8 @@ const char kUsage[] =
     "  --goal-tolerance E    xy goal radius in metres (default 0.05)\n"
     "  --time-limit S        wall-clock seconds (default 60)\n"
     "  --max-expansions N    stop after N expansions\n"
-    "  --memory-limit MB     stop when the search holds more than MB megabytes\n"
+    "  --memory-limit MB     stop the search (memory_limit) before the process would hold\n"
+    "                        more than MB megabytes\n"
     "  --json                print one JSON object instead of a summary\n"
     "  --path-out FILE       also write that JSON object to FILE\n"
     "scene options:\n";
@@ -174,14 +176,19 @@ int runPlan(const std::vector<std::string>& argv) {
   options.search.lazy = planner.lazy;
   if (max_expansions > 0)
     options.search.max_expansions = static_cast<std::uint64_t>(max_expansions);
-  if (memory_mb > 0)
-    options.search.max_memory_bytes = static_cast<std::uint64_t>(memory_mb * 1048576.0);
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(time_limit));
   options.search.stop = [deadline] { return std::chrono::steady_clock::now() >= deadline; };
 
   const std::unique_ptr<ArmChecker> checker = mujoco::makeArmChecker(scene);
+  // --memory-limit bounds the process: what it holds now (MuJoCo's model and data, the
+  // libraries) leaves the rest to the search, which never passes its share.
+  if (memory_mb > 0) {
+    const auto limit = static_cast<std::uint64_t>(memory_mb * 1048576.0);
+    const std::uint64_t resident = cli::residentBytes();
+    options.search.max_memory_bytes = limit > resident ? limit - resident : 0;
+  }
   const LatticePlan plan = planOnLattice(lattice, *checker, scene->reach(), task, options);
 
   nlohmann::ordered_json j = planToJson(lattice, plan);

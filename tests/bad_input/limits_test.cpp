@@ -43,14 +43,22 @@ TEST(Limits, TimeLimitGivesTimeout) {
 
 TEST(Limits, MemoryLimitGivesMemoryLimit) {
   for (const std::string planner : {"astar", "lazy-astar"}) {
+    // The limit bounds the process, which alone holds more than 1 MB (MuJoCo, libraries):
+    // the search stops before its first expansion.
     const auto j = planWith("--memory-limit 1 --planner " + planner, 6);
     EXPECT_EQ(j["status"], "memory_limit") << planner;
     EXPECT_EQ(j["message"], "stopped by the memory limit");
-    // Stopped before the next growth would pass the limit: never over it, and not far
-    // below it either (the next doubling would have passed it).
-    EXPECT_LE(j["stats"]["memory_bytes"].get<double>(), 1048576.0);
-    EXPECT_GT(j["stats"]["memory_bytes"].get<double>(), 1048576.0 / 4);
+    EXPECT_EQ(j["stats"]["expansions"], 0);
   }
+  // Above the start-up footprint: the search gets the rest and never passes it.
+  const auto r = runMpm(
+      "plan --scene scenes/arm4_experiment.xml --start 1.2,-1.5,0.2,-0.7 "
+      "--goal -0.5,-1.4,-0.1,1.8 --memory-limit 30 --json");
+  EXPECT_EQ(r.exit_code, 6) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "memory_limit");
+  EXPECT_GT(j["stats"]["expansions"].get<double>(), 1000.0);
+  EXPECT_LE(j["stats"]["memory_bytes"].get<double>(), 30.0 * 1048576.0);
 }
 
 }  // namespace

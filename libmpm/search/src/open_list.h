@@ -65,10 +65,11 @@ class OpenList {
   bool empty() const { return heap_.size() == 1; }
   std::size_t size() const { return heap_.size() - 1; }
   std::size_t bytes() const { return heap_.capacity() * sizeof(OpenEntry); }
-  /// At most how much bytes() grows with `extra` more entries (one doubling).
+  /// At most how much more memory `extra` more entries take at the peak of a doubling
+  /// (old and new buffer at once).
   std::size_t growthBytes(std::size_t extra) const {
     return heap_.size() + extra > heap_.capacity()
-               ? std::max(heap_.capacity(), extra) * sizeof(OpenEntry)
+               ? 2 * std::max(heap_.capacity(), extra) * sizeof(OpenEntry)
                : 0;
   }
   /// Precondition: !empty().

@@ -81,14 +81,14 @@ class KeyTable {
   std::size_t bytes() const {
     return records_.capacity() * sizeof(Record) + slots_.capacity() * sizeof(Slot);
   }
-  /// At most how much bytes() grows when `extra` more records are inserted (at most one
-  /// doubling of each vector, for extra <= size()).
+  /// At most how much more memory inserting `extra` more records takes at its peak: a
+  /// vector that doubles holds its old and its new buffer at once, 2x its old size more.
   std::size_t growthBytes(std::size_t extra) const {
     std::size_t add = 0;
     if (records_.size() + extra > records_.capacity()) {
-      add += std::max(records_.capacity(), extra) * sizeof(Record);
+      add += 2 * std::max(records_.capacity(), extra) * sizeof(Record);
     }
-    if (2 * (records_.size() + extra) > slots_.size()) add += slots_.size() * sizeof(Slot);
+    if (2 * (records_.size() + extra) > slots_.size()) add += 2 * slots_.size() * sizeof(Slot);
     return add;
   }
 
