@@ -52,7 +52,7 @@ TEST(Limits, MemoryLimitGivesMemoryLimit) {
   }
   // Above the start-up footprint: the search gets the rest and never passes it.
   const auto r = runMpm(
-      "plan --scene scenes/arm4_experiment.xml --start 1.2,-1.5,0.2,-0.7 "
+      "plan --scene " + std::string(MPM_SCENES_DIR) + "/arm4_experiment.xml --start 1.2,-1.5,0.2,-0.7 "
       "--goal -0.5,-1.4,-0.1,1.8 --memory-limit 30 --json");
   EXPECT_EQ(r.exit_code, 6) << r.err;
   const auto j = nlohmann::json::parse(r.out);
