@@ -14,6 +14,8 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPTS = os.path.join(os.path.dirname(os.path.dirname(HERE)), "experiments")
+sys.path.insert(0, SCRIPTS)
+from common import build_type  # noqa: E402  (the scripts' own module, found through SCRIPTS)
 
 # experiment: (table, rows in the quick slice, plots, [(row filter, column, expected)])
 EXPECT = {
@@ -54,7 +56,9 @@ class Quick(unittest.TestCase):
             self.assertGreater(os.path.getsize(os.path.join(out, p + ".png")), 1000, p)
         with open(os.path.join(out, "README.md")) as f:
             readme = f.read()
-        self.assertIn("Release", readme)
+        # The build type of the build it ran (Release for the runs we publish; the sanitizer
+        # suite runs the quick slices on its RelWithDebInfo build).
+        self.assertIn(build_type(build), readme)
         self.assertIn("load average", readme)
         for where, column, value in facts:
             match = [row for row in rows if all(row[k] == v for k, v in where.items())]
