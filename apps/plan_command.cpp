@@ -5,10 +5,10 @@
 #include <sstream>
 
 #include "cli/arguments.h"
-#include "cli/resident_memory.h"
 #include "cli/exit_codes.h"
 #include "cli/joint_values.h"
 #include "cli/output_file.h"
+#include "cli/resident_memory.h"
 #include "cli/scene_options.h"
 #include "commands.h"
 #include "mpm/lattice/lattice_planner.h"
@@ -138,10 +138,8 @@ int runPlan(const std::vector<std::string>& argv) {
   } catch (const std::invalid_argument& e) {
     throw cli::UsageError(std::string("--cost: ") + e.what());
   }
-  const std::string heuristic = args.text("heuristic").value_or("prefix");
-  if (heuristic != "prefix" && heuristic != "l1") {
-    throw cli::UsageError("--heuristic: '" + heuristic + "' is not prefix or l1");
-  }
+  const bool prefix_heuristic = args.prefixHeuristic();
+  const std::string heuristic = prefix_heuristic ? "prefix" : "l1";
   const double time_limit = args.number("time-limit", 60.0, 0.0, 1e7);
   const long max_expansions = args.integer("max-expansions", -1, 1, 1L << 62);
   const double memory_mb = args.number("memory-limit", 0.0, 1.0, 1e9);
@@ -171,7 +169,7 @@ int runPlan(const std::vector<std::string>& argv) {
   LatticePlannerOptions options;
   options.problem.checks_per_step = checks;
   options.problem.cost = cost;
-  options.problem.prefix_heuristic = heuristic == "prefix";
+  options.problem.prefix_heuristic = prefix_heuristic;
   options.search.weight = planner.weight;
   options.search.lazy = planner.lazy;
   if (max_expansions > 0)

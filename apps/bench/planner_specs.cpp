@@ -56,7 +56,7 @@ class AnySpacePathLength : public ob::PathLengthOptimizationObjective {
  public:
   using PathLengthOptimizationObjective::PathLengthOptimizationObjective;
   ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
-                                                  unsigned int max_calls) const override {
+                                                   unsigned int max_calls) const override {
     return std::make_shared<ob::RejectionInfSampler>(pdef, max_calls);
   }
 };

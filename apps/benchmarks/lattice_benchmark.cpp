@@ -3,8 +3,8 @@
 // exhausting the lattice, never by a time limit) or reads `--tasks FILE` (a task set or one
 // of the paper's .scen files), and times A*, WA* and Lazy A* on them.
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <numeric>
@@ -50,10 +50,9 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  std::set<std::string> valued = {"count",           "seed",       "units",
-                                  "checks-per-step", "kind",       "planners",
-                                  "tasks",           "time-limit", "first",
-                                  "heuristic",       "prefix-cells"};
+  std::set<std::string> valued = {"count", "seed",      "units",       "checks-per-step",
+                                  "kind",  "planners",  "tasks",       "time-limit",
+                                  "first", "heuristic", "prefix-cells"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {});
   const int count = static_cast<int>(args.integer("count", 200, 1, 1000000));
@@ -64,10 +63,8 @@ int run(const std::vector<std::string>& argv) {
   const double time_limit = args.number("time-limit", 30.0, 1e-3, 1e6);
   if (kind != "cfg" && kind != "xy") throw cli::UsageError("--kind: expected cfg or xy");
 
-  const std::string heuristic = args.text("heuristic").value_or("prefix");
-  if (heuristic != "prefix" && heuristic != "l1") {
-    throw cli::UsageError("--heuristic: '" + heuristic + "' is not prefix or l1");
-  }
+  const bool prefix_heuristic = args.prefixHeuristic();
+  const std::string heuristic = prefix_heuristic ? "prefix" : "l1";
   std::vector<PlannerSpec> planners;
   std::stringstream list(args.text("planners").value_or("astar,wastar2,wastar10,lazy-astar"));
   for (std::string name; std::getline(list, name, ',');) {
@@ -96,7 +93,7 @@ int run(const std::vector<std::string>& argv) {
   auto checker = mujoco::makeArmChecker(scene);
   LatticePlannerOptions base;
   base.problem.checks_per_step = checks;
-  base.problem.prefix_heuristic = heuristic == "prefix";
+  base.problem.prefix_heuristic = prefix_heuristic;
   base.problem.prefix_cells = static_cast<std::size_t>(
       args.integer("prefix-cells", static_cast<long>(base.problem.prefix_cells), 1, 1L << 31));
 

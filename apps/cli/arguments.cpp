@@ -89,4 +89,12 @@ std::optional<std::vector<double>> Arguments::numbers(const std::string& name) c
   return out;
 }
 
+bool Arguments::prefixHeuristic() const {
+  const std::string heuristic = text("heuristic").value_or("prefix");
+  if (heuristic != "prefix" && heuristic != "l1") {
+    throw UsageError("--heuristic: '" + heuristic + "' is not prefix or l1");
+  }
+  return heuristic == "prefix";
+}
+
 }  // namespace mpm::cli

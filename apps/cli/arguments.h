@@ -35,6 +35,9 @@ class Arguments {
   long integer(const std::string& name, long fallback, long lo, long hi) const;
   /// Comma-separated finite numbers.
   std::optional<std::vector<double>> numbers(const std::string& name) const;
+  /// --heuristic (prefix, the default, or l1): whether cfg goals use the prefix distance.
+  /// Throws UsageError for any other value.
+  bool prefixHeuristic() const;
 
  private:
   std::map<std::string, std::string> values_;

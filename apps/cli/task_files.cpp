@@ -32,8 +32,8 @@ void requireOnLattice(const TaskSet& set, const Lattice& lattice, const std::str
     for (std::size_t i = 0; i < c.size() && i < lattice.dof(); ++i) {
       if (c[i] < lattice.minIndex(i) || c[i] > lattice.maxIndex(i)) {
         throw TaskFileError(name + ": tasks[" + std::to_string(index) + "]." + field + " (task " +
-                            std::to_string(r.id) + "): joint " + std::to_string(i + 1) +
-                            " value " + std::to_string(c[i]) + " is outside [" +
+                            std::to_string(r.id) + "): joint " + std::to_string(i + 1) + " value " +
+                            std::to_string(c[i]) + " is outside [" +
                             std::to_string(lattice.minIndex(i)) + ", " +
                             std::to_string(lattice.maxIndex(i)) + "] at " +
                             std::to_string(lattice.units()) + " units per turn");
