@@ -68,7 +68,8 @@ void getters(const mpm::cli::Arguments& a, const std::string& name) {
 
 // Snaps --start onto a lattice of one wrapping and one limited joint.
 void snap(const mpm::cli::Arguments& a) {
-  static const mpm::Lattice lattice(256, {{"wraps", true, 0.0, 0.0}, {"limited", false, -2.5, 2.5}});
+  static const mpm::Lattice lattice(256,
+                                    {{"wraps", true, 0.0, 0.0}, {"limited", false, -2.5, 2.5}});
   try {
     const auto q = a.numbers("start");
     if (!q) return;

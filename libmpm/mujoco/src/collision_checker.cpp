@@ -16,7 +16,8 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene)
     for (int j = m.body_jntadr[b]; j >= 0 && j < m.body_jntadr[b] + m.body_jntnum[b]; ++j) {
       const auto& joints = scene_->joints();
       for (std::size_t i = 0; i < joints.size(); ++i) {
-        if (joints[i].joint_id == j) body_level[b] = std::max(body_level[b], static_cast<int>(i) + 1);
+        if (joints[i].joint_id == j)
+          body_level[b] = std::max(body_level[b], static_cast<int>(i) + 1);
       }
     }
   }

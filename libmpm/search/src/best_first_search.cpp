@@ -103,8 +103,7 @@ class Search {
       stats_.memory_bytes = std::max(stats_.memory_bytes, held);
       // Also stop if the expansion could grow a container past the limit: the limit then
       // bounds what the search ever holds, not only what it held at the last check.
-      if (held > options_.max_memory_bytes ||
-          held + growthBound() > options_.max_memory_bytes) {
+      if (held > options_.max_memory_bytes || held + growthBound() > options_.max_memory_bytes) {
         return SearchStatus::kMemoryLimit;
       }
       if (options_.stop && options_.stop()) return SearchStatus::kTimeout;

@@ -35,8 +35,8 @@ struct SearchNode {
   bool closed() const { return mark == kClosedMark; }
   /// A state just seen: no cost, no heuristic yet, no parent, never listed.
   static SearchNode fresh(StateKey key) {
-    return {key, std::numeric_limits<double>::infinity(),
-            std::numeric_limits<double>::quiet_NaN(), kNoNode, 0};
+    return {key, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(),
+            kNoNode, 0};
   }
 };
 static_assert(sizeof(SearchNode) == 32, "the documented memory figures assume 32 bytes");

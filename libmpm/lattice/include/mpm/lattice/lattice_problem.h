@@ -70,7 +70,7 @@ class LatticeProblem : public SearchProblem {
   /// search asks for a state's heuristic once and tests it for the goal once, so a cache
   /// would save at most one forward kinematics per state for 8 bytes each.
   struct Vertex {
-    StateKey key;                ///< the configuration, encoded with no action
+    StateKey key;                 ///< the configuration, encoded with no action
     std::uint32_t edges_checked;  ///< bit a: the move by action a has been checked
     std::uint32_t edges_free;     ///< bit a: ... and is free
     std::uint8_t status;
