@@ -80,6 +80,19 @@ class WithAnySpaceInformedSampling : public P {
   }
 };
 
+// OMPL 1.5.2's BIT* reports "current free states" and "current graph vertices" by walking
+// its nearest-neighbour trees, and Benchmark samples progress properties from another thread
+// while solve() rebuilds those trees: the walk reads freed nodes (a segfault under ASan in CI,
+// 2026-12-18). Its other properties read counters; only these two go.
+template <typename P>
+class WithoutTreeWalkingProgress : public P {
+ public:
+  explicit WithoutTreeWalkingProgress(const ob::SpaceInformationPtr& si) : P(si) {
+    this->plannerProgressProperties_.erase("current free states INTEGER");
+    this->plannerProgressProperties_.erase("current graph vertices INTEGER");
+  }
+};
+
 // The lattice variants are LatticePlanner with preset parameters; any of them can still be
 // overridden from the list ("lattice-wastar:weight=5").
 Factory lattice(std::map<std::string, std::string> preset) {
@@ -108,7 +121,7 @@ const std::map<std::string, Factory>& registry() {
       {"prmstar", make<og::PRMstar>()},
       {"lazyprm", make<og::LazyPRM>()},
       {"lazyprmstar", make<og::LazyPRMstar>()},
-      {"bitstar", make<WithAnySpaceInformedSampling<og::BITstar>>()},
+      {"bitstar", make<WithoutTreeWalkingProgress<WithAnySpaceInformedSampling<og::BITstar>>>()},
       {"fmt", make<og::FMT>()},
       {"kpiece", make<og::KPIECE1>()},
       {"bkpiece", make<og::BKPIECE1>()},
