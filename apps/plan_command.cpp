@@ -177,7 +177,8 @@ int runPlan(const std::vector<std::string>& argv) {
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(time_limit));
-  options.search.stop = [deadline] { return std::chrono::steady_clock::now() >= deadline; };
+  options.search.stop = pollEvery(
+      kStopPollInterval, [deadline] { return std::chrono::steady_clock::now() >= deadline; });
 
   const std::unique_ptr<ArmChecker> checker = mujoco::makeArmChecker(scene);
   // --memory-limit bounds the process: what it holds now (MuJoCo's model and data, the

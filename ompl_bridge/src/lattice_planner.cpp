@@ -381,11 +381,16 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     options.max_memory_bytes = static_cast<std::uint64_t>(max_memory_mb_ * kBytesPerMb);
   }
   const double limit = time_limit_;
-  options.stop = [&ptc, begin, limit] {
-    return ptc() || (limit > 0.0 && std::chrono::duration<double>(
-                                        std::chrono::steady_clock::now() - begin)
-                                            .count() >= limit);
-  };
+  // The condition at every expansion, as OMPL planners evaluate theirs once per iteration
+  // (an IterationTerminationCondition counts on that); the own clock at every 16th.
+  std::function<bool()> own_limit;
+  if (limit > 0.0) {
+    own_limit = pollEvery(kStopPollInterval, [begin, limit] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >=
+             limit;
+    });
+  }
+  options.stop = [&ptc, own_limit]() mutable { return ptc() || (own_limit && own_limit()); };
 
   start_key_ = problem.startKey(start_config);
   has_start_key_ = true;

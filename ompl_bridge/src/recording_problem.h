@@ -31,6 +31,7 @@ class RecordingProblem : public SearchProblem {
   bool isEdgeValid(StateKey from, StateKey to) override;
   bool isGoal(StateKey state) override;
   double heuristic(StateKey state) override;
+  std::uint64_t keyBound() const override { return inner_.keyBound(); }
   std::size_t memoryBytes() const override;
   std::size_t memoryGrowthBound() const override;
 

@@ -955,3 +955,30 @@ TEST(SearchStatus, Spellings) {
 
 }  // namespace
 }  // namespace mpm
+
+namespace mpm {
+namespace {
+
+TEST(PollEvery, AsksAtTheFirstAndEveryNthPollAndStaysTrue) {
+  int asked = 0;
+  auto stop = pollEvery(4, [&asked] { return ++asked == 3; });  // true at the third ask
+  std::vector<bool> answers;
+  for (int i = 0; i < 12; ++i) answers.push_back(stop());
+  // Asked at polls 0, 4 and 8; true from poll 8 on, and never asked again.
+  EXPECT_EQ(answers, (std::vector<bool>{false, false, false, false, false, false, false, false,
+                                        true, true, true, true}));
+  EXPECT_EQ(asked, 3);
+}
+
+TEST(PollEvery, IntervalOneAsksEveryPollAndEmptyNeverStops) {
+  int asked = 0;
+  auto stop = pollEvery(1, [&asked] { return ++asked > 100; });
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(stop());
+  EXPECT_EQ(asked, 5);
+  auto never = pollEvery(3, nullptr);
+  for (int i = 0; i < 7; ++i) EXPECT_FALSE(never());
+  EXPECT_THROW(pollEvery(0, [] { return true; }), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mpm

@@ -1,4 +1,4 @@
-// The state table against std::unordered_map, across many growths.
+// The state table against std::unordered_map, across many growths, hashed and dense.
 
 #include "state_table.h"
 
@@ -52,6 +52,33 @@ TEST(StateTable, MatchesUnorderedMap) {
   EXPECT_EQ(table.size(), reference.size());
   // Capacity-based: at least a node and two slots (load <= 1/2) per state.
   EXPECT_GE(table.bytes(), table.size() * (sizeof(SearchNode) + 16));
+}
+
+TEST(StateTable, DenseMatchesUnorderedMap) {
+  constexpr std::uint64_t kBound = std::uint64_t{1} << 18;
+  std::mt19937_64 rng(11);
+  StateTable table(4, kBound);
+  ASSERT_TRUE(table.dense());
+  std::unordered_map<StateKey, std::uint32_t> reference;
+  for (int i = 0; i < 100000; ++i) {
+    // Both ends of the range, and many repeats: 100,000 draws from 2^18 keys.
+    const StateKey key = i < 2 ? (i == 0 ? 0 : kBound - 1) : rng() % kBound;
+    bool inserted = false;
+    const std::uint32_t index = table.findOrInsert(key, inserted);
+    const auto [it, fresh] = reference.emplace(key, static_cast<std::uint32_t>(reference.size()));
+    ASSERT_EQ(inserted, fresh);
+    ASSERT_EQ(index, it->second) << "indices are dense, in order of insertion";
+    ASSERT_EQ(table[index].key, key);
+  }
+  EXPECT_EQ(table.size(), reference.size());
+  // The direct array counts in full, touched or not, besides the records.
+  EXPECT_GE(table.bytes(), kBound * sizeof(std::uint32_t) + table.size() * sizeof(SearchNode));
+}
+
+TEST(StateTable, LargeOrUnknownBoundsHash) {
+  EXPECT_FALSE(StateTable(4).dense());
+  EXPECT_FALSE(StateTable(4, StateTable::kMaxDenseKeys + 1).dense());
+  EXPECT_TRUE(StateTable(4, StateTable::kMaxDenseKeys).dense());
 }
 
 TEST(StateTable, FreshNodeDefaults) {

@@ -19,7 +19,7 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
       scratch_(lattice.dof()),
       scratch2_(lattice.dof()),
       q_(lattice.dof()),
-      vertices_(1 << 12) {
+      vertices_(1 << 12, lattice.keyBound(false)) {
   if (options_.checks_per_step < 1) {
     throw std::invalid_argument("checks per step must be >= 1, got " +
                                 std::to_string(options_.checks_per_step));
@@ -55,7 +55,9 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
 }
 
 StateKey LatticeProblem::startKey(const LatticeConfig& config) const {
-  return lattice_.encode(config, lattice_.noAction());
+  // Without a cost that needs it, no key carries an action (0 in its place), so that keys
+  // stay below lattice_.keyBound(false) and the search can index them directly.
+  return lattice_.encode(config, keep_action_ ? lattice_.noAction() : 0);
 }
 
 std::uint32_t LatticeProblem::vertex(const int* config) {
@@ -137,13 +139,13 @@ bool LatticeProblem::isMoveFree(const int* config, int action) {
 
 void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
   lattice_.decode(state, scratch_.data());
-  const int prev = lattice_.previousAction(state);
   const int none = lattice_.noAction();
+  const int prev = keep_action_ ? lattice_.previousAction(state) : none;
   for (int a = 0; a < lattice_.numActions(); ++a) {
     const int i = Lattice::actionJoint(a);
     const int saved = scratch_[i];
     if (lattice_.applyAction(scratch_.data(), a)) {
-      out.push_back({lattice_.encode(scratch_.data(), keep_action_ ? a : none),
+      out.push_back({lattice_.encode(scratch_.data(), keep_action_ ? a : 0),
                      options_.cost.cost(a, prev, none)});
       scratch_[i] = saved;
     }

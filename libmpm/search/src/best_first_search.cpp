@@ -36,6 +36,9 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// One edge check in this many is timed (SearchStats::time_edge_checks_ms).
+constexpr std::uint64_t kEdgeTimingSample = 16;
+
 /// Enough that small searches never reallocate, small enough (~80 KB) to be free to zero.
 constexpr std::size_t kInitialStates = 1024;
 
@@ -52,7 +55,7 @@ void validateOptions(const SearchOptions& options) {
 class Search {
  public:
   Search(SearchProblem& problem, const SearchOptions& options)
-      : problem_(problem), options_(options), table_(kInitialStates) {
+      : problem_(problem), options_(options), table_(kInitialStates, problem.keyBound()) {
     open_.reserve(kInitialStates);
     successors_.reserve(64);
     successor_nodes_.reserve(64);
@@ -71,9 +74,12 @@ class Search {
     }
     stats_.max_closed = closed_;
     stats_.memory_bytes = std::max<std::uint64_t>(stats_.memory_bytes, bytes());
-    stats_.time_edge_checks_ms =
-        std::chrono::duration<double, std::milli>(edge_check_time_).count();
     stats_.time_total_ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+    const double timed_ms = std::chrono::duration<double, std::milli>(edge_check_time_).count();
+    const double scale = timed_edges_ == 0 ? 0.0
+                                           : static_cast<double>(stats_.edge_evaluations) /
+                                                 static_cast<double>(timed_edges_);
+    stats_.time_edge_checks_ms = std::min(timed_ms * scale, stats_.time_total_ms);
     result.stats = stats_;
     return result;
   }
@@ -213,10 +219,15 @@ class Search {
   }
 
   bool edgeValid(StateKey from, StateKey to) {
-    ++stats_.edge_evaluations;
+    // The first calls all timed, then one in kEdgeTimingSample, scaled up at the end.
+    if (stats_.edge_evaluations++ % kEdgeTimingSample != 0 &&
+        stats_.edge_evaluations > kEdgeTimingSample) {
+      return problem_.isEdgeValid(from, to);
+    }
     const Clock::time_point begin = Clock::now();
     const bool valid = problem_.isEdgeValid(from, to);
     edge_check_time_ += Clock::now() - begin;
+    ++timed_edges_;
     return valid;
   }
 
@@ -248,10 +259,20 @@ class Search {
   std::uint64_t closed_ = 0;
   std::uint32_t goal_ = kNoNode;
   Clock::duration edge_check_time_{0};
+  std::uint64_t timed_edges_ = 0;
   SearchStats stats_;
 };
 
 }  // namespace
+
+std::function<bool()> pollEvery(unsigned interval, std::function<bool()> stop) {
+  if (interval == 0) throw std::invalid_argument("pollEvery: the interval must be >= 1");
+  return [interval, stop = std::move(stop), polls = 0u, stopped = false]() mutable {
+    if (stopped) return true;
+    if (polls++ % interval == 0) stopped = stop && stop();
+    return stopped;
+  };
+}
 
 SearchResult bestFirstSearch(SearchProblem& problem, StateKey start, const SearchOptions& options) {
   validateOptions(options);

@@ -74,6 +74,12 @@ class Lattice {
   int previousAction(StateKey key) const { return static_cast<int>(key >> action_shift_); }
   /// The key with the previous action cleared: identifies the configuration alone.
   StateKey configurationKey(StateKey key) const { return key & config_mask_; }
+  /// Every key encode() makes is below this: with the previous action (noAction() at most)
+  /// or with 0 in its place.
+  std::uint64_t keyBound(bool with_action) const {
+    const std::uint64_t configs = std::uint64_t{config_mask_} + 1;
+    return with_action ? configs * static_cast<std::uint64_t>(numActions() + 1) : configs;
+  }
 
  private:
   int units_;

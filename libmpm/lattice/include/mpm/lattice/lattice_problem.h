@@ -42,6 +42,7 @@ class LatticeProblem : public SearchProblem {
   bool isEdgeValid(StateKey from, StateKey to) override;
   bool isGoal(StateKey state) override;
   double heuristic(StateKey state) override;
+  std::uint64_t keyBound() const override { return lattice_.keyBound(keep_action_); }
   /// The vertex and edge cache (its capacity).
   std::size_t memoryBytes() const override;
   /// One expansion records at most its successors' and their moves' end configurations.

@@ -41,6 +41,13 @@ struct SearchOptions {
   std::function<bool()> stop;
 };
 
+/// `stop` asked at the first and then every `interval`-th poll only, and true from its
+/// first true on. For a clock: reading one costs 25-50 ns in a VM, as much as a tenth of a
+/// 2-link expansion, and a time limit need not be honoured to the expansion.
+std::function<bool()> pollEvery(unsigned interval, std::function<bool()> stop);
+/// The interval mpm's planners poll their clocks at: 16 expansions are 15-200 us.
+inline constexpr unsigned kStopPollInterval = 16;
+
 /// Runs the search from `start`. Throws std::invalid_argument for options out of range
 /// (w < 1, NaN or infinite). The start is assumed valid (the domain checks it); if it is a goal the
 /// result is a one-state path of cost 0.

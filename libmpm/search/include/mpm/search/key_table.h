@@ -10,12 +10,21 @@
 //
 // Records are addressed by index, stable for the table's life; references are not (the
 // record vector reallocates as it grows), so hold an index across an insertion.
+//
+// Dense mode: when every key is known to lie below a small bound (a lattice of a few
+// joints has 2^16 .. 2^20 configurations), the slots become one 4-byte record index per
+// possible key, looked up directly: no hash, no probe, no growth. The array comes from
+// calloc, so its untouched pages (most of them, for a short search) are never backed by
+// memory; bytes() still counts all of it, as a limit must.
 
 #include <algorithm>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <memory>
+#include <new>
 #include <vector>
 
 #include "mpm/search/search_problem.h"
@@ -31,17 +40,43 @@ class KeyTable {
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   static constexpr std::size_t kMaxRecords = kNone - 1;
 
-  explicit KeyTable(std::size_t expected_records = 0) {
+  /// The largest key bound dense mode takes: 4 bytes per possible key, 64 MiB of address
+  /// space at most.
+  static constexpr std::uint64_t kMaxDenseKeys = std::uint64_t{1} << 24;
+
+  /// `key_bound` > 0 promises that every key is below it; up to kMaxDenseKeys that makes
+  /// the table dense. 0 (or a larger bound) hashes.
+  explicit KeyTable(std::size_t expected_records = 0, std::uint64_t key_bound = 0) {
+    records_.reserve(expected_records);
+    if (key_bound > 0 && key_bound <= kMaxDenseKeys) {
+      dense_bound_ = key_bound;
+      dense_.reset(static_cast<std::uint32_t*>(std::calloc(key_bound, sizeof(std::uint32_t))));
+      if (!dense_) throw std::bad_alloc();
+      return;
+    }
     std::size_t slots = 16;
     while (slots < 2 * expected_records) slots *= 2;
     slots_.assign(slots, Slot{kNone, 0});
     mask_ = slots - 1;
-    records_.reserve(expected_records);
   }
 
+  /// Whether keys index the table directly (see the file comment).
+  bool dense() const { return dense_bound_ > 0; }
+
   /// The index of `key`'s record, appending Record::fresh(key) if `key` is new; `inserted`
-  /// says which. Precondition: !full().
+  /// says which. Precondition: !full(), and key < the key bound of a dense table.
   std::uint32_t findOrInsert(StateKey key, bool& inserted) {
+    if (dense_) {
+      assert(key < dense_bound_);
+      std::uint32_t& entry = dense_[key];  // the index + 1; 0 for no record
+      inserted = entry == 0;
+      if (!inserted) return entry - 1;
+      assert(!full());
+      const auto index = static_cast<std::uint32_t>(records_.size());
+      records_.push_back(Record::fresh(key));
+      entry = index + 1;
+      return index;
+    }
     const std::uint64_t hash = mix(key);
     const auto tag = static_cast<std::uint32_t>(hash >> 32);
     std::size_t i = static_cast<std::size_t>(hash) & mask_;
@@ -79,7 +114,8 @@ class KeyTable {
 
   /// Bytes held (capacity, not size: that is what the allocator has handed out).
   std::size_t bytes() const {
-    return records_.capacity() * sizeof(Record) + slots_.capacity() * sizeof(Slot);
+    return records_.capacity() * sizeof(Record) + slots_.capacity() * sizeof(Slot) +
+           dense_bound_ * sizeof(std::uint32_t);
   }
   /// At most how much more memory inserting `extra` more records takes at its peak: a
   /// vector that doubles holds its old and its new buffer at once, 2x its old size more.
@@ -88,7 +124,9 @@ class KeyTable {
     if (records_.size() + extra > records_.capacity()) {
       add += 2 * std::max(records_.capacity(), extra) * sizeof(Record);
     }
-    if (2 * (records_.size() + extra) > slots_.size()) add += 2 * slots_.size() * sizeof(Slot);
+    if (!dense() && 2 * (records_.size() + extra) > slots_.size()) {
+      add += 2 * slots_.size() * sizeof(Slot);
+    }
     return add;
   }
 
@@ -121,9 +159,15 @@ class KeyTable {
     }
   }
 
+  struct Free {
+    void operator()(std::uint32_t* p) const { std::free(p); }
+  };
+
   std::vector<Record> records_;
   std::vector<Slot> slots_;
   std::size_t mask_ = 0;
+  std::unique_ptr<std::uint32_t[], Free> dense_;
+  std::uint64_t dense_bound_ = 0;
 };
 
 }  // namespace mpm

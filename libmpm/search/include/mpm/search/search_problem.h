@@ -38,6 +38,10 @@ class SearchProblem {
   /// re-expansions, consistent): the search relies on it.
   virtual double heuristic(StateKey state) = 0;
 
+  /// A bound every key of this problem stays below, if it is small (the search then
+  /// indexes its states by key instead of hashing, see KeyTable); 0 if unknown.
+  virtual std::uint64_t keyBound() const { return 0; }
+
   /// Bytes the problem holds on the search's behalf (caches of collision results and the
   /// like); counted against SearchOptions::max_memory_bytes and in stats.memory_bytes.
   virtual std::size_t memoryBytes() const { return 0; }
