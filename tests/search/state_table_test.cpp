@@ -71,8 +71,10 @@ TEST(StateTable, DenseMatchesUnorderedMap) {
     ASSERT_EQ(table[index].key, key);
   }
   EXPECT_EQ(table.size(), reference.size());
-  // The direct array counts in full, touched or not, besides the records.
-  EXPECT_GE(table.bytes(), kBound * sizeof(std::uint32_t) + table.size() * sizeof(SearchNode));
+  // The direct array counts in full, touched or not, and the records held; the room
+  // reserved for the others is address space, and growing into it never doubles.
+  EXPECT_EQ(table.bytes(), kBound * sizeof(std::uint32_t) + table.size() * sizeof(SearchNode));
+  EXPECT_EQ(table.growthBytes(3), 3 * sizeof(SearchNode));
 }
 
 TEST(StateTable, LargeOrUnknownBoundsHash) {

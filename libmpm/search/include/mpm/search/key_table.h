@@ -15,7 +15,10 @@
 // joints has 2^16 .. 2^20 configurations), the slots become one 4-byte record index per
 // possible key, looked up directly: no hash, no probe, no growth. The array comes from
 // calloc, so its untouched pages (most of them, for a short search) are never backed by
-// memory; bytes() still counts all of it, as a limit must.
+// memory; bytes() still counts all of it, as a limit must. The records vector reserves
+// room for every key at once, which is address space only (the kernel backs a page when
+// it is first written): it never doubles, so it never holds an old and a new buffer at
+// once, and bytes() counts the records it holds, which is what occupies memory.
 
 #include <algorithm>
 #include <cassert>
@@ -47,13 +50,14 @@ class KeyTable {
   /// `key_bound` > 0 promises that every key is below it; up to kMaxDenseKeys that makes
   /// the table dense. 0 (or a larger bound) hashes.
   explicit KeyTable(std::size_t expected_records = 0, std::uint64_t key_bound = 0) {
-    records_.reserve(expected_records);
     if (key_bound > 0 && key_bound <= kMaxDenseKeys) {
+      records_.reserve(key_bound);
       dense_bound_ = key_bound;
       dense_.reset(static_cast<std::uint32_t*>(std::calloc(key_bound, sizeof(std::uint32_t))));
       if (!dense_) throw std::bad_alloc();
       return;
     }
+    records_.reserve(expected_records);
     std::size_t slots = 16;
     while (slots < 2 * expected_records) slots *= 2;
     slots_.assign(slots, Slot{kNone, 0});
@@ -112,14 +116,16 @@ class KeyTable {
   std::size_t size() const { return records_.size(); }
   bool full() const { return records_.size() >= kMaxRecords; }
 
-  /// Bytes held (capacity, not size: that is what the allocator has handed out).
+  /// Bytes held: by capacity, what the allocator has handed out, except the dense mode's
+  /// reserved records, of which only those written occupy memory.
   std::size_t bytes() const {
-    return records_.capacity() * sizeof(Record) + slots_.capacity() * sizeof(Slot) +
-           dense_bound_ * sizeof(std::uint32_t);
+    if (dense()) return records_.size() * sizeof(Record) + dense_bound_ * sizeof(std::uint32_t);
+    return records_.capacity() * sizeof(Record) + slots_.capacity() * sizeof(Slot);
   }
   /// At most how much more memory inserting `extra` more records takes at its peak: a
   /// vector that doubles holds its old and its new buffer at once, 2x its old size more.
   std::size_t growthBytes(std::size_t extra) const {
+    if (dense()) return extra * sizeof(Record);  // into the reserved room, never a doubling
     std::size_t add = 0;
     if (records_.size() + extra > records_.capacity()) {
       add += 2 * std::max(records_.capacity(), extra) * sizeof(Record);
