@@ -91,17 +91,6 @@ bool Lattice::contains(const LatticeConfig& config) const {
   return true;
 }
 
-bool Lattice::applyAction(int* config, int action) const {
-  const int i = actionJoint(action);
-  int v = config[i] + actionSign(action);
-  if (v > max_[i] || v < min_[i]) {
-    if (!joints_[i].wraps) return false;
-    v = v > max_[i] ? min_[i] : max_[i];
-  }
-  config[i] = v;
-  return true;
-}
-
 int Lattice::nearestIndex(std::size_t i, double radians, double* snap) const {
   const JointRange& j = joints_[i];
   if (!std::isfinite(radians)) {
@@ -161,21 +150,6 @@ int Lattice::distance(const LatticeConfig& a, const LatticeConfig& b) const {
   int sum = 0;
   for (std::size_t i = 0; i < dof(); ++i) sum += distance(i, a[i], b[i]);
   return sum;
-}
-
-StateKey Lattice::encode(const int* config, int prev_action) const {
-  StateKey key = static_cast<StateKey>(prev_action) << action_shift_;
-  for (std::size_t i = 0; i < dof(); ++i) {
-    key |= static_cast<StateKey>(config[i] - min_[i]) << shift_[i];
-  }
-  return key;
-}
-
-void Lattice::decode(StateKey key, int* config) const {
-  for (std::size_t i = 0; i < dof(); ++i) {
-    const StateKey mask = (StateKey{1} << bits_[i]) - 1;
-    config[i] = static_cast<int>((key >> shift_[i]) & mask) + min_[i];
-  }
 }
 
 LatticeConfig Lattice::decode(StateKey key) const {

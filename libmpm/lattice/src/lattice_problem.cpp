@@ -18,6 +18,7 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
       keep_action_(options.cost.needsPreviousAction()),
       scratch_(lattice.dof()),
       scratch2_(lattice.dof()),
+      expanded_config_(lattice.dof()),
       q_(lattice.dof()),
       vertices_(1 << 12, lattice.keyBound(false)) {
   if (options_.checks_per_step < 1) {
@@ -138,21 +139,31 @@ bool LatticeProblem::isMoveFree(const int* config, int action) {
 }
 
 void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
-  lattice_.decode(state, scratch_.data());
+  int* config = expanded_config_.data();
+  lattice_.decode(state, config);
+  expanded_ = state;
   const int none = lattice_.noAction();
   const int prev = keep_action_ ? lattice_.previousAction(state) : none;
   for (int a = 0; a < lattice_.numActions(); ++a) {
     const int i = Lattice::actionJoint(a);
-    const int saved = scratch_[i];
-    if (lattice_.applyAction(scratch_.data(), a)) {
-      out.push_back({lattice_.encode(scratch_.data(), keep_action_ ? a : 0),
-                     options_.cost.cost(a, prev, none)});
-      scratch_[i] = saved;
+    const int saved = config[i];
+    expanded_successor_[a] = kNoKey;
+    if (lattice_.applyAction(config, a)) {
+      expanded_successor_[a] = lattice_.encode(config, keep_action_ ? a : 0);
+      out.push_back({expanded_successor_[a], options_.cost.cost(a, prev, none)});
+      config[i] = saved;
     }
   }
 }
 
 bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
+  // The eager search checks the edges of the state it has just expanded: their actions are
+  // known without decoding either end.
+  if (from == expanded_) {
+    for (int a = 0; a < lattice_.numActions(); ++a) {
+      if (expanded_successor_[a] == to) return isMoveFree(expanded_config_.data(), a);
+    }
+  }
   lattice_.decode(from, scratch_.data());
   lattice_.decode(to, scratch2_.data());
   for (std::size_t i = 0; i < lattice_.dof(); ++i) {

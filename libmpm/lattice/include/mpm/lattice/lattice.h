@@ -50,7 +50,17 @@ class Lattice {
 
   bool contains(const LatticeConfig& config) const;
   /// Moves `config` by `action`; false (config untouched) if that leaves a limited range.
-  bool applyAction(int* config, int action) const;
+  /// (This and encode / decode are inline: the search calls them ~10 times per expansion.)
+  bool applyAction(int* config, int action) const {
+    const int i = actionJoint(action);
+    int v = config[i] + actionSign(action);
+    if (v > max_[i] || v < min_[i]) {
+      if (!joints_[i].wraps) return false;
+      v = v > max_[i] ? min_[i] : max_[i];
+    }
+    config[i] = v;
+    return true;
+  }
 
   /// Index of joint i nearest to `radians`; wrapping joints are normalised. `snap` receives
   /// |radians - value| (short way round on wrapping joints). Throws if not finite or
@@ -65,11 +75,22 @@ class Lattice {
   /// Sum over joints of distance(): the L1 metric of the lattice, in units.
   int distance(const LatticeConfig& a, const LatticeConfig& b) const;
 
-  StateKey encode(const int* config, int prev_action) const;
+  StateKey encode(const int* config, int prev_action) const {
+    StateKey key = static_cast<StateKey>(prev_action) << action_shift_;
+    for (std::size_t i = 0; i < dof(); ++i) {
+      key |= static_cast<StateKey>(config[i] - min_[i]) << shift_[i];
+    }
+    return key;
+  }
   StateKey encode(const LatticeConfig& config, int prev_action) const {
     return encode(config.data(), prev_action);
   }
-  void decode(StateKey key, int* config) const;
+  void decode(StateKey key, int* config) const {
+    for (std::size_t i = 0; i < dof(); ++i) {
+      const StateKey mask = (StateKey{1} << bits_[i]) - 1;
+      config[i] = static_cast<int>((key >> shift_[i]) & mask) + min_[i];
+    }
+  }
   LatticeConfig decode(StateKey key) const;
   int previousAction(StateKey key) const { return static_cast<int>(key >> action_shift_); }
   /// The key with the previous action cleared: identifies the configuration alone.

@@ -4,6 +4,7 @@
 // `checks_per_step` configurations per unit move, all cached so that no configuration and
 // no edge is checked twice in one search.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -88,6 +89,12 @@ class LatticeProblem : public SearchProblem {
   double max_ee_step_;
   bool keep_action_;
   std::vector<int> scratch_, scratch2_;
+  /// The state successors() last listed, its configuration and its successors by action
+  /// (kNoKey where the move leaves the range), for isEdgeValid.
+  static constexpr StateKey kNoKey = ~StateKey{0};
+  StateKey expanded_ = kNoKey;
+  std::vector<int> expanded_config_;
+  std::array<StateKey, 32> expanded_successor_{};
   std::vector<double> q_;
   KeyTable<Vertex> vertices_;
   std::optional<PrefixDistance> prefix_;
