@@ -41,7 +41,9 @@ def main():
     planners = args.planners.split(",")
     sets = [(s, int(n), float(t)) for s, n, t in (x.split(":") for x in args.sets.split(","))]
     if args.quick:
-        planners = ["lattice-astar", "rrtconnect", "prm", "rrtstar", "bitstar"]
+        # Not BIT*: the quick run is CTest's check of this script, and BIT*'s crashes in
+        # OMPL (FRAGILE) end an ASan build's process with exit code 1, like a real failure.
+        planners = ["lattice-astar", "rrtconnect", "prm", "rrtstar"]
         sets = [("arm2_cfg_hard", 2, 2.0), ("arm2_xy_hard", 1, 2.0)]
     ctx = c.start(NAME, args)
     bench_dir = args.bench_dir or os.path.join(ctx.build, "experiments", NAME + (

@@ -32,7 +32,7 @@ const char kUsage[] =
     "  --first N: only the first N tasks of FILE\n"
     "  LIST: comma-separated from astar, wastarW (W >= 1, e.g. wastar2, wastar5), lazy-astar\n"
     "        (default: astar,wastar2,wastar10,lazy-astar)\n"
-    "  --heuristic: cfg goals' heuristic, as mpm plan's (default prefix)\n"
+    "  --heuristic: the heuristic, as mpm plan's (default prefix)\n"
     "  --prefix-cells N: the prefix lattice's largest size (default 2^18; 2^24 covers three\n"
     "        joints at 256 units)\n";
 

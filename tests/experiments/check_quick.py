@@ -33,7 +33,7 @@ EXPECT = {
         ({"w": "1.0"}, "xy cost / opt", "1.0")]),
     "5_lazy_astar": ("lazy_astar", 3, ["lazy_astar"], [
         ({"links": "2"}, "solved A*, Lazy", "5, 5"), ({"links": "2"}, "same cost", "5/5")]),
-    "6_sampling_planners": ("planners", 9, ["solved_within_budget", "path_cost"], [
+    "6_sampling_planners": ("planners", 8, ["solved_within_budget", "path_cost"], [
         ({"set": "arm2_cfg_hard", "planner": "lattice-astar"}, "solved %", "100.0"),
         ({"set": "arm2_cfg_hard", "planner": "lattice-astar"}, "raw / reference", "1.0"),
         ({"set": "arm2_xy_hard", "planner": "lattice-astar"}, "solved %", "100.0")]),

@@ -52,6 +52,11 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
     if (!(max_ee_step_ > 0.0) || !std::isfinite(max_ee_step_)) {
       throw std::invalid_argument("the largest end-effector step must be positive and finite");
     }
+    if (options_.prefix_heuristic && GoalSetDistance::fits(lattice_, options_.prefix_cells)) {
+      goal_set_.emplace(
+          lattice_, checker_, [this](const int* config) { return goalDistance(config); },
+          xy.tolerance, max_ee_step_, options_.prefix_cells);
+    }
   }
 }
 
@@ -189,6 +194,7 @@ bool LatticeProblem::isGoal(StateKey state) {
   if (const auto* cfg = std::get_if<ConfigurationGoal>(&goal_)) {
     return std::equal(cfg->config.begin(), cfg->config.end(), scratch_.begin());
   }
+  if (goal_set_) return goal_set_->isGoal(scratch_.data());  // the same test, tabulated
   return goalDistance(scratch_.data()) <= std::get<EndEffectorGoal>(goal_).tolerance;
 }
 
@@ -206,6 +212,11 @@ double LatticeProblem::heuristic(StateKey state) {
     for (; i < lattice_.dof(); ++i) sum += lattice_.distance(i, scratch_[i], cfg->config[i]);
     return unit * sum;
   }
+  if (goal_set_) {
+    const int d = goal_set_->distance(scratch_.data());
+    if (d == GoalSetDistance::kUnreachable) return std::numeric_limits<double>::infinity();
+    return unit * d;
+  }
   // Each move brings the tip at most max_ee_step_ closer, and the goal ball is reached
   // tolerance short of its centre: admissible, and consistent since |h(s) - h(s')| <= 1.
   const double tol = std::get<EndEffectorGoal>(goal_).tolerance;
@@ -213,7 +224,8 @@ double LatticeProblem::heuristic(StateKey state) {
 }
 
 std::size_t LatticeProblem::memoryBytes() const {
-  return vertices_.bytes() + (prefix_ ? prefix_->bytes() : 0);
+  return vertices_.bytes() + (prefix_ ? prefix_->bytes() : 0) +
+         (goal_set_ ? goal_set_->bytes() : 0);
 }
 
 double maxEndEffectorStep(const std::vector<double>& reach_from_joint, double delta) {

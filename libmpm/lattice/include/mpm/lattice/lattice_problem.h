@@ -11,6 +11,7 @@
 
 #include "mpm/lattice/arm_checker.h"
 #include "mpm/lattice/cost_model.h"
+#include "mpm/lattice/goal_set_distance.h"
 #include "mpm/lattice/lattice.h"
 #include "mpm/lattice/prefix_distance.h"
 #include "mpm/lattice/task.h"
@@ -24,11 +25,13 @@ struct LatticeProblemOptions {
   /// move's start is valid by the time the edge is checked). C = 1 checks the end only.
   int checks_per_step = 8;
   CostModel cost = CostModel::unit();
-  /// Cfg goals: bound the cost to go with PrefixDistance when the checker can check
-  /// prefixes (a better heuristic, same optimal costs). Off: the plain L1 distance.
+  /// Bound the cost to go with what the links nearest the base collide with: cfg goals by
+  /// PrefixDistance when the checker can check prefixes, xy goals by GoalSetDistance when
+  /// the whole lattice has at most prefix_cells configurations (better heuristics, same
+  /// optimal costs). Off: the plain L1 distance, and the end effector's straight distance.
   bool prefix_heuristic = true;
   /// The prefix lattice's largest size in cells (4 bytes each): picks how many leading
-  /// joints PrefixDistance covers.
+  /// joints PrefixDistance covers, and up to which size GoalSetDistance covers a lattice.
   std::size_t prefix_cells = std::size_t{1} << 18;
 };
 
@@ -63,6 +66,8 @@ class LatticeProblem : public SearchProblem {
   const LatticeProblemOptions& options() const { return options_; }
   /// The cfg goal's prefix distance, if the heuristic uses one.
   const PrefixDistance* prefixDistance() const { return prefix_ ? &*prefix_ : nullptr; }
+  /// The xy goal's goal-set distance, if the heuristic uses one.
+  const GoalSetDistance* goalSetDistance() const { return goal_set_ ? &*goal_set_ : nullptr; }
   /// Whether edge (`config`, `action`) is collision-free, checked once and cached.
   bool isMoveFree(const int* config, int action);
 
@@ -98,6 +103,7 @@ class LatticeProblem : public SearchProblem {
   std::vector<double> q_;
   KeyTable<Vertex> vertices_;
   std::optional<PrefixDistance> prefix_;
+  std::optional<GoalSetDistance> goal_set_;
 };
 
 /// Largest end-effector displacement of one unit move, an upper bound from the distances

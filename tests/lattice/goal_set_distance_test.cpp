@@ -1,0 +1,185 @@
+// The xy goals' goal-set distance: the goal set exactly the goal test's on whole lattices,
+// admissible against an exact multi-goal Dijkstra, consistent on every collision-free edge,
+// and the same optimal costs as the straight-distance heuristic with fewer expansions.
+
+#include "mpm/lattice/goal_set_distance.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <random>
+
+#include "brute_force.h"
+#include "mpm/lattice/lattice_planner.h"
+#include "mpm/lattice/lattice_problem.h"
+#include "toy_arm.h"
+
+namespace mpm {
+namespace {
+
+using test::randomFree;
+using test::ToyArm;
+
+std::vector<JointRange> ranges(int n) {
+  std::vector<JointRange> r{{"j1", true, 0, 0}};
+  for (int i = 1; i < n; ++i) r.push_back({"j" + std::to_string(i + 1), false, -M_PI, M_PI});
+  return r;
+}
+
+std::vector<LatticeConfig> allConfigs(const Lattice& lattice) {
+  std::vector<LatticeConfig> out;
+  LatticeConfig c(lattice.dof());
+  std::function<void(std::size_t)> enumerate = [&](std::size_t i) {
+    if (i == lattice.dof()) {
+      out.push_back(c);
+      return;
+    }
+    for (int v = lattice.minIndex(i); v <= lattice.maxIndex(i); ++v) {
+      c[i] = v;
+      enumerate(i + 1);
+    }
+  };
+  enumerate(0);
+  return out;
+}
+
+double eeDistance(ArmChecker& arm, const Lattice& lattice, const LatticeConfig& c, double x,
+                  double y) {
+  const std::vector<double> q = lattice.toRadians(c);
+  const auto p = arm.endEffector(q.data());
+  return std::hypot(p[0] - x, p[1] - y);
+}
+
+/// Exact cost to go (unit moves, the problem's own vertex and move checks) to the nearest
+/// goal configuration, by breadth-first search backwards from all of them.
+std::vector<double> exactCostToGo(const Lattice& lattice, LatticeProblem& problem,
+                                  const std::vector<LatticeConfig>& configs,
+                                  const std::vector<bool>& goal) {
+  std::map<LatticeConfig, std::size_t> index;
+  for (std::size_t i = 0; i < configs.size(); ++i) index[configs[i]] = i;
+  std::vector<double> dist(configs.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> queue;
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    if (goal[i] && problem.isFree(configs[i])) {
+      dist[i] = 0.0;
+      queue.push_back(i);
+    }
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const LatticeConfig& from = configs[queue[head]];
+    for (int a = 0; a < lattice.numActions(); ++a) {
+      LatticeConfig to = from;
+      if (!lattice.applyAction(to.data(), a)) continue;
+      const std::size_t t = index.at(to);
+      if (dist[t] < std::numeric_limits<double>::infinity()) continue;
+      if (!problem.isFree(to) || !problem.isMoveFree(from.data(), a)) continue;
+      dist[t] = dist[queue[head]] + 1.0;
+      queue.push_back(t);
+    }
+  }
+  return dist;
+}
+
+TEST(GoalSetDistance, GoalSetIsTheGoalTestAndTheBoundIsAdmissibleAndConsistent) {
+  std::mt19937 rng(5);
+  for (int links : {2, 3}) {
+    const Lattice lattice(links == 2 ? 48 : 16, ranges(links));
+    const std::vector<LatticeConfig> configs = allConfigs(lattice);
+    for (int trial = 0; trial < 4; ++trial) {
+      ToyArm arm(std::vector<double>(links, 2.0 / links),
+                 ToyArm::randomDiscs(rng, 6, 2.2, 0.15, 0.4));
+      std::uniform_real_distribution<double> coord(-1.6, 1.6);
+      const EndEffectorGoal xy{coord(rng), coord(rng), 0.12};
+      LatticeProblem problem(lattice, arm, xy, {},
+                             maxEndEffectorStep(arm.reachFromJoint(), lattice.delta()));
+      ASSERT_NE(problem.goalSetDistance(), nullptr);
+      std::vector<bool> goal(configs.size());
+      std::size_t goals = 0;
+      for (std::size_t i = 0; i < configs.size(); ++i) {
+        goal[i] = eeDistance(arm, lattice, configs[i], xy.x, xy.y) <= xy.tolerance;
+        goals += goal[i];
+        ASSERT_EQ(problem.goalSetDistance()->isGoal(configs[i].data()), goal[i])
+            << "config " << i << " of trial " << trial;
+      }
+      EXPECT_EQ(problem.goalSetDistance()->goalCells(), goals);
+      const std::vector<double> exact = exactCostToGo(lattice, problem, configs, goal);
+      int tighter = 0;
+      for (std::size_t i = 0; i < configs.size(); ++i) {
+        if (!problem.isFree(configs[i])) continue;
+        const double h = problem.heuristic(problem.startKey(configs[i]));
+        EXPECT_LE(h, exact[i]) << "inadmissible at config " << i;
+        const double straight =
+            std::max(0.0, eeDistance(arm, lattice, configs[i], xy.x, xy.y) - xy.tolerance) /
+            maxEndEffectorStep(arm.reachFromJoint(), lattice.delta());
+        EXPECT_GE(h, straight - 1e-9) << "weaker than the straight-distance bound";
+        tighter += h > straight + 1.0;
+        for (int a = 0; a < lattice.numActions(); ++a) {
+          LatticeConfig to = configs[i];
+          if (!lattice.applyAction(to.data(), a)) continue;
+          if (!problem.isFree(to) || !problem.isMoveFree(configs[i].data(), a)) continue;
+          EXPECT_LE(h, 1.0 + problem.heuristic(problem.startKey(to))) << "inconsistent";
+        }
+      }
+      EXPECT_GT(tighter, 0) << "never tighter than the straight distance: a useless bound";
+    }
+  }
+}
+
+TEST(GoalSetDistance, SameCostsAsTheStraightDistanceWithFewerExpansions) {
+  std::mt19937 rng(9);
+  const Lattice lattice(128, ranges(2));
+  const test::BruteForceWorld world = test::worldOf(lattice, 8, CostModel::unit());
+  int fewer = 0, solved = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    ToyArm arm({1.0, 1.0}, ToyArm::randomDiscs(rng, 6, 2.1, 0.15, 0.35));
+    std::uniform_real_distribution<double> coord(-1.5, 1.5);
+    const EndEffectorGoal xy{coord(rng), coord(rng), 0.05};
+    const LatticeTask task{randomFree(rng, lattice, arm), xy};
+    const ArmReach reach{arm.reachFromJoint(), {0, 0}};
+    LatticePlannerOptions with, without;
+    without.problem.prefix_heuristic = false;
+    const LatticePlan a = planOnLattice(lattice, arm, reach, task, with);
+    const LatticePlan b = planOnLattice(lattice, arm, reach, task, without);
+    ASSERT_EQ(a.search.status, b.search.status);
+    if (a.search.status != SearchStatus::kSolved) continue;
+    ++solved;
+    const auto is_goal = [&](const LatticeConfig& c) {
+      return eeDistance(arm, lattice, c, xy.x, xy.y) <= xy.tolerance;
+    };
+    // Both optimal, by an independent Dijkstra, and the path checked independently.
+    const auto optimum = test::bruteForceCost(arm, world, task.start, is_goal);
+    ASSERT_TRUE(optimum.has_value());
+    EXPECT_DOUBLE_EQ(a.search.cost, *optimum);
+    EXPECT_DOUBLE_EQ(b.search.cost, *optimum);
+    EXPECT_DOUBLE_EQ(test::verifiedCost(a, arm, world, is_goal), *optimum);
+    EXPECT_LE(a.search.stats.expansions, b.search.stats.expansions);
+    fewer += a.search.stats.expansions < b.search.stats.expansions;
+  }
+  EXPECT_GT(solved, 5);
+  EXPECT_GT(fewer, 0);
+}
+
+TEST(GoalSetDistance, LargeLatticesKeepTheStraightDistance) {
+  const Lattice lattice(256, ranges(3));  // 256 * 257 * 257 configurations
+  ToyArm arm({0.7, 0.7, 0.6}, {});
+  LatticeProblem problem(lattice, arm, EndEffectorGoal{1.0, 0.5, 0.05}, {},
+                         maxEndEffectorStep(arm.reachFromJoint(), lattice.delta()));
+  EXPECT_EQ(problem.goalSetDistance(), nullptr);
+  EXPECT_FALSE(GoalSetDistance::fits(lattice, std::size_t{1} << 18));
+  EXPECT_TRUE(GoalSetDistance::fits(Lattice(256, ranges(2)), std::size_t{1} << 18));
+}
+
+TEST(GoalSetDistance, RejectsMisuse) {
+  const Lattice lattice(16, ranges(2));
+  ToyArm arm({1.0, 1.0}, {});
+  const auto d = [](const int*) { return 1.0; };
+  EXPECT_THROW(GoalSetDistance(lattice, arm, d, 0.1, 0.0, 1 << 18), std::invalid_argument);
+  EXPECT_THROW(GoalSetDistance(lattice, arm, d, 0.1, NAN, 1 << 18), std::invalid_argument);
+  EXPECT_THROW(GoalSetDistance(lattice, arm, d, 0.1, 0.1, 100), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mpm
