@@ -18,12 +18,6 @@ using test::ToyArm;
 using test::verifiedCost;
 using test::worldOf;
 
-std::vector<JointRange> ranges(int n) {
-  std::vector<JointRange> r{{"j1", true, 0, 0}};
-  for (int i = 1; i < n; ++i) r.push_back({"j" + std::to_string(i + 1), false, -M_PI, M_PI});
-  return r;
-}
-
 struct Case {
   int links;
   int units;
@@ -40,7 +34,7 @@ TEST_P(MatchesBruteForce, OnRandomToyWorlds) {
   const Case c = GetParam();
   std::mt19937 rng(1000 * c.links + c.units + (c.xy ? 7 : 0));
   const CostModel cost = c.smoothness < 0 ? CostModel::unit() : CostModel::smooth(c.smoothness);
-  const Lattice lattice(c.units, ranges(c.links));
+  const Lattice lattice(c.units, test::toyJointRanges(c.links));
   int solved = 0, unsolved = 0;
   for (int trial = 0; trial < c.trials; ++trial) {
     ToyArm arm(std::vector<double>(c.links, 2.0 / c.links),
@@ -106,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(Lattice, MatchesBruteForce,
 // The heuristics are consistent on every edge of a whole lattice: h(s) <= c(s, s') + h(s').
 TEST(LatticeProblem, HeuristicsAreConsistentEverywhere) {
   std::mt19937 rng(5);
-  const Lattice lattice(32, ranges(2));
+  const Lattice lattice(32, test::toyJointRanges(2));
   ToyArm arm({1.0, 1.0}, ToyArm::randomDiscs(rng, 4, 2.0, 0.1, 0.3));
   for (bool xy : {false, true}) {
     Goal goal = xy ? Goal{EndEffectorGoal{1.2, -0.7, 0.05}} : Goal{ConfigurationGoal{{5, -9}}};
@@ -138,7 +132,7 @@ TEST(LatticeProblem, HeuristicsAreConsistentEverywhere) {
 // The xy heuristic's step bound really bounds the tip's motion: no unit move anywhere
 // moves the tip farther than maxEndEffectorStep.
 TEST(LatticeProblem, EndEffectorStepBoundHolds) {
-  const Lattice lattice(32, ranges(3));
+  const Lattice lattice(32, test::toyJointRanges(3));
   ToyArm arm({0.5, 0.8, 0.7}, {});
   const double bound = maxEndEffectorStep(arm.reachFromJoint(), lattice.delta());
   EXPECT_NEAR(bound, 2 * 2.0 * std::sin(M_PI / 32), 1e-12);
@@ -176,7 +170,7 @@ class CountingArm : public ToyArm {
 
 TEST(LatticePlanner, LazyEvaluatesNoMoreEdgesThanEager) {
   std::mt19937 rng(11);
-  const Lattice lattice(64, ranges(2));
+  const Lattice lattice(64, test::toyJointRanges(2));
   for (int trial = 0; trial < 10; ++trial) {
     ToyArm arm({1.0, 1.0}, ToyArm::randomDiscs(rng, 6, 2.2, 0.1, 0.4));
     LatticeTask task{randomFree(rng, lattice, arm),
@@ -196,7 +190,7 @@ TEST(LatticePlanner, LazyEvaluatesNoMoreEdgesThanEager) {
 }
 
 TEST(LatticePlanner, ReportsInvalidStartAndGoal) {
-  const Lattice lattice(64, ranges(2));
+  const Lattice lattice(64, test::toyJointRanges(2));
   ToyArm arm({1.0, 1.0}, {{1.5, 0.0, 0.2}});  // the straight arm at q = 0 hits the disc
   const ArmReach reach{arm.reachFromJoint(), {0, 0}};
   LatticePlannerOptions options;
@@ -223,7 +217,7 @@ TEST(LatticePlanner, ReportsInvalidStartAndGoal) {
 }
 
 TEST(LatticePlanner, LimitsEndTheSearchWithTheirStatus) {
-  const Lattice lattice(64, ranges(2));
+  const Lattice lattice(64, test::toyJointRanges(2));
   ToyArm arm({1.0, 1.0}, {{0.0, 1.5, 0.3}, {0.0, -1.5, 0.3}});
   const ArmReach reach{arm.reachFromJoint(), {0, 0}};
   const LatticeTask task{{0, 0}, ConfigurationGoal{{-32, 10}}};
@@ -245,7 +239,7 @@ TEST(LatticePlanner, NoConfigurationIsCheckedTwice) {
   // Each edge is checked at most once and vertices are shared between the edges that meet
   // there, even when the smooth cost gives each configuration several search states.
   for (bool lazy : {false, true}) {
-    const Lattice lattice(32, ranges(2));
+    const Lattice lattice(32, test::toyJointRanges(2));
     CountingArm arm({1.0, 1.0}, {{0.0, 1.5, 0.3}, {-1.2, -0.5, 0.3}});
     const ArmReach reach{arm.reachFromJoint(), {0, 0}};
     LatticePlannerOptions options;

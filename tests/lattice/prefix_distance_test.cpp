@@ -21,12 +21,6 @@ namespace {
 using test::randomFree;
 using test::ToyArm;
 
-std::vector<JointRange> ranges(int n) {
-  std::vector<JointRange> r{{"j1", true, 0, 0}};
-  for (int i = 1; i < n; ++i) r.push_back({"j" + std::to_string(i + 1), false, -M_PI, M_PI});
-  return r;
-}
-
 /// Exact cost to go of every configuration (unit moves, vertex and move checks as the
 /// problem's), by Dijkstra backwards from the goal: the same graph, undirected.
 std::vector<double> exactCostToGo(const Lattice& lattice, LatticeProblem& problem,
@@ -70,7 +64,7 @@ TEST(PrefixDistance, IsAdmissibleAndConsistentOnWholeLattices) {
   std::mt19937 rng(21);
   for (int links : {2, 3}) {
     const int units = links == 2 ? 32 : 16;
-    const Lattice lattice(units, ranges(links));
+    const Lattice lattice(units, test::toyJointRanges(links));
     for (int trial = 0; trial < 4; ++trial) {
       ToyArm arm(std::vector<double>(links, 2.0 / links),
                  ToyArm::randomDiscs(rng, 6, 2.2, 0.15, 0.4));
@@ -105,7 +99,7 @@ TEST(PrefixDistance, IsAdmissibleAndConsistentOnWholeLattices) {
 
 TEST(PrefixDistance, SameCostsFewerExpansionsThanL1) {
   std::mt19937 rng(8);
-  const Lattice lattice(64, ranges(3));
+  const Lattice lattice(64, test::toyJointRanges(3));
   int fewer = 0;
   for (int trial = 0; trial < 12; ++trial) {
     ToyArm arm({0.7, 0.7, 0.6}, ToyArm::randomDiscs(rng, 7, 2.1, 0.15, 0.35));
@@ -129,7 +123,7 @@ TEST(PrefixDistance, WalledOffFirstLinkEndsTheSearchAtOnce) {
   // Two discs across the first link's circle cut joint 0's range in two: a goal on the
   // other side is unreachable, which the L1 heuristic would only learn by exhausting the
   // lattice.
-  const Lattice lattice(64, ranges(2));
+  const Lattice lattice(64, test::toyJointRanges(2));
   ToyArm arm({1.0, 1.0}, {{0.0, 0.6, 0.2}, {0.0, -0.6, 0.2}});
   const ArmReach reach{arm.reachFromJoint(), {0, 0}};
   const LatticeTask task{{0, 0}, ConfigurationGoal{{-32, 0}}};  // pointing right, then left
@@ -144,7 +138,7 @@ TEST(PrefixDistance, WalledOffFirstLinkEndsTheSearchAtOnce) {
 }
 
 TEST(PrefixDistance, RejectsMisuse) {
-  const Lattice lattice(16, ranges(3));
+  const Lattice lattice(16, test::toyJointRanges(3));
   ToyArm arm({0.7, 0.7, 0.6}, {});
   EXPECT_THROW(PrefixDistance(lattice, arm, {0, 0, 0}, 0), std::invalid_argument);
   EXPECT_THROW(PrefixDistance(lattice, arm, {0, 0, 0}, 4), std::invalid_argument);

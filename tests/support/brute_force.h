@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <queue>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -125,6 +126,13 @@ inline std::optional<double> bruteForceCost(
     }
   }
   return std::nullopt;
+}
+
+// The joints of a toy arm's lattice: the first wraps, the others span +-pi.
+inline std::vector<JointRange> toyJointRanges(int n) {
+  std::vector<JointRange> r{{"j1", true, 0, 0}};
+  for (int i = 1; i < n; ++i) r.push_back({"j" + std::to_string(i + 1), false, -M_PI, M_PI});
+  return r;
 }
 
 // The brute-force world matching a lattice of joints that wrap or span +-pi.

@@ -10,12 +10,6 @@
 namespace mpm {
 namespace {
 
-std::vector<JointRange> ranges(int n) {
-  std::vector<JointRange> r{{"j1", true, 0, 0}};
-  for (int i = 1; i < n; ++i) r.push_back({"j" + std::to_string(i + 1), false, -M_PI, M_PI});
-  return r;
-}
-
 // A toy world where many random tasks have no path: two discs on the first link's circle
 // split the base joint's range into two halves that no motion connects.
 test::ToyArm walledArm() {
@@ -23,7 +17,7 @@ test::ToyArm walledArm() {
 }
 
 TEST(TaskGenerator, SameSeedSameTasks) {
-  const Lattice lattice(32, ranges(2));
+  const Lattice lattice(32, test::toyJointRanges(2));
   for (bool xy : {false, true}) {
     test::ToyArm a = walledArm(), b = walledArm();
     TaskGeneratorOptions options;
@@ -44,7 +38,7 @@ TEST(TaskGenerator, SameSeedSameTasks) {
 
 // An arm in contact everywhere (a disc over its base) is an error, not an endless loop.
 TEST(TaskGenerator, ArmCollidingEverywhereIsAnError) {
-  const Lattice lattice(16, ranges(2));
+  const Lattice lattice(16, test::toyJointRanges(2));
   test::ToyArm arm({1.0, 1.0}, {{0.0, 0.0, 0.3}});
   TaskGeneratorOptions options;
   options.count = 1;
@@ -55,7 +49,7 @@ TEST(TaskGenerator, ArmCollidingEverywhereIsAnError) {
 // --solvable keeps exactly the tasks an exhaustive brute-force search can solve, with their
 // optimal cost.
 TEST(TaskGenerator, SolvableKeepsOnlySolvableTasks) {
-  const Lattice lattice(32, ranges(2));
+  const Lattice lattice(32, test::toyJointRanges(2));
   for (bool xy : {false, true}) {
     test::ToyArm arm = walledArm();
     TaskGeneratorOptions options;
@@ -99,7 +93,7 @@ TEST(TaskGenerator, SolvableKeepsOnlySolvableTasks) {
 }
 
 TEST(TaskGenerator, HardestOfKeepsTheMostExpensive) {
-  const Lattice lattice(32, ranges(2));
+  const Lattice lattice(32, test::toyJointRanges(2));
   test::ToyArm arm = walledArm();
   TaskGeneratorOptions all;
   all.count = 40;
