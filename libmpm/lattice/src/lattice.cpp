@@ -91,15 +91,35 @@ bool Lattice::contains(const LatticeConfig& config) const {
   return true;
 }
 
+int Lattice::stepped(std::size_t i, int value, int sign) const {
+  const int v = value + sign;
+  if (v <= max_[i] && v >= min_[i]) return v;
+  if (!joints_[i].wraps) return kOffRange;
+  return v > max_[i] ? min_[i] : max_[i];
+}
+
 bool Lattice::applyAction(int* config, int action) const {
   const int i = actionJoint(action);
-  int v = config[i] + actionSign(action);
-  if (v > max_[i] || v < min_[i]) {
-    if (!joints_[i].wraps) return false;
-    v = v > max_[i] ? min_[i] : max_[i];
-  }
+  const int v = stepped(i, config[i], actionSign(action));
+  if (v == kOffRange) return false;
   config[i] = v;
   return true;
+}
+
+int Lattice::actionBetween(const int* from, const int* to) const {
+  int action = -1;
+  for (std::size_t i = 0; i < dof(); ++i) {
+    if (from[i] == to[i]) continue;
+    if (action >= 0 || to[i] == kOffRange) return -1;  // a second joint moves, or off range
+    if (stepped(i, from[i], 1) == to[i]) {
+      action = static_cast<int>(2 * i);
+    } else if (stepped(i, from[i], -1) == to[i]) {
+      action = static_cast<int>(2 * i + 1);
+    } else {
+      return -1;
+    }
+  }
+  return action;
 }
 
 int Lattice::nearestIndex(std::size_t i, double radians, double* snap) const {

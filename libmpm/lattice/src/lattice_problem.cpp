@@ -55,7 +55,11 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
 }
 
 StateKey LatticeProblem::startKey(const LatticeConfig& config) const {
-  return lattice_.encode(config, lattice_.noAction());
+  return stateKey(config.data(), lattice_.noAction());
+}
+
+StateKey LatticeProblem::stateKey(const int* config, int action) const {
+  return lattice_.encode(config, keep_action_ ? action : lattice_.noAction());
 }
 
 std::uint32_t LatticeProblem::vertex(const int* config) {
@@ -143,8 +147,7 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
     const int i = Lattice::actionJoint(a);
     const int saved = scratch_[i];
     if (lattice_.applyAction(scratch_.data(), a)) {
-      out.push_back({lattice_.encode(scratch_.data(), keep_action_ ? a : none),
-                     options_.cost.cost(a, prev, none)});
+      out.push_back({stateKey(scratch_.data(), a), options_.cost.cost(a, prev, none)});
       scratch_[i] = saved;
     }
   }
@@ -153,14 +156,8 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
 bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
   lattice_.decode(from, scratch_.data());
   lattice_.decode(to, scratch2_.data());
-  for (std::size_t i = 0; i < lattice_.dof(); ++i) {
-    const int d = scratch2_[i] - scratch_[i];
-    if (d == 0) continue;
-    // +1, or a wrap from the top of the range to its bottom.
-    const bool up = d == 1 || d < -1;
-    return isMoveFree(scratch_.data(), static_cast<int>(2 * i + (up ? 0 : 1)));
-  }
-  return true;  // not reached for successors: every move changes one joint
+  const int action = lattice_.actionBetween(scratch_.data(), scratch2_.data());
+  return action < 0 || isMoveFree(scratch_.data(), action);  // < 0: not a successor
 }
 
 double LatticeProblem::goalDistance(const int* config) {

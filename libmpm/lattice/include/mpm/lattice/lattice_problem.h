@@ -51,6 +51,9 @@ class LatticeProblem : public SearchProblem {
 
   /// The key of a configuration reached by no move (the start).
   StateKey startKey(const LatticeConfig& config) const;
+  /// The search state of `config` reached by `action` (the lattice's noAction() for the
+  /// start): the key keeps the action only when the cost model needs it.
+  StateKey stateKey(const int* config, int action) const;
   /// Whether a configuration is collision-free (cached).
   bool isFree(const int* config);
   bool isFree(const LatticeConfig& config) { return isFree(config.data()); }
@@ -62,7 +65,10 @@ class LatticeProblem : public SearchProblem {
   /// The cfg goal's prefix distance, if the heuristic uses one.
   const PrefixDistance* prefixDistance() const { return prefix_ ? &*prefix_ : nullptr; }
   /// Whether edge (`config`, `action`) is collision-free, checked once and cached.
+  /// `config` must be known free (isFree): the result is recorded for the reverse move too.
   bool isMoveFree(const int* config, int action);
+  /// Configurations the checker has checked so far (for all users of the problem).
+  std::uint64_t collisionChecks() const { return checker_.collisionChecks(); }
 
  private:
   enum : std::uint8_t { kUnknown = 0, kFree = 1, kColliding = 2 };
