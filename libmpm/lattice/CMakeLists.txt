@@ -5,6 +5,7 @@ add_library(mpm_lattice STATIC
   src/lattice.cpp
   src/lattice_planner.cpp
   src/lattice_problem.cpp
+  src/path_shortcut.cpp
   src/prefix_distance.cpp)
 add_library(mpm::lattice ALIAS mpm_lattice)
 set_target_properties(mpm_lattice PROPERTIES EXPORT_NAME lattice POSITION_INDEPENDENT_CODE ON)
