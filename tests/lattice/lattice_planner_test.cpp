@@ -254,5 +254,66 @@ TEST(LatticePlanner, NoConfigurationIsCheckedTwice) {
   }
 }
 
+// Weighted A*'s paths are shortcut (by default) and no others, through the search's own
+// cache: nothing the search checked is checked again.
+TEST(LatticePlanner, ShortcutsWeightedAStarPathsOnly) {
+  std::mt19937 rng(17);
+  const Lattice lattice(64, test::toyJointRanges(2));
+  int shortened = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    const auto discs = ToyArm::randomDiscs(rng, 10, 2.2, 0.1, 0.4);
+    ToyArm probe({1.0, 1.0}, discs);
+    const LatticeTask task{randomFree(rng, lattice, probe),
+                           ConfigurationGoal{randomFree(rng, lattice, probe)}};
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    for (const double weight : {1.0, 3.0}) {
+      for (const bool shortcut : {false, true}) {
+        CountingArm arm({1.0, 1.0}, discs);
+        const ArmReach reach{arm.reachFromJoint(), {0, 0}};
+        LatticePlannerOptions options;
+        options.problem.checks_per_step = 4;
+        options.search.weight = weight;
+        options.shortcut = shortcut;
+        const LatticePlan plan = planOnLattice(lattice, arm, reach, task, options);
+        if (plan.search.status != SearchStatus::kSolved) continue;
+        EXPECT_EQ(arm.repeats, 0);
+        EXPECT_EQ(plan.path.size(), plan.search.path.size());
+        for (std::size_t k = 0; k < plan.path.size(); ++k) {
+          EXPECT_EQ(plan.path[k], lattice.decode(plan.search.path[k])) << k;
+        }
+        EXPECT_EQ(plan.search.cost, static_cast<double>(plan.path.size() - 1));
+        if (!shortcut || weight == 1.0) {
+          EXPECT_FALSE(plan.shortcut.has_value());
+          EXPECT_EQ(arm.collisionChecks(), plan.search.stats.collision_checks);
+          continue;
+        }
+        ASSERT_TRUE(plan.shortcut.has_value());
+        EXPECT_EQ(plan.search.cost, plan.shortcut->cost_after);
+        EXPECT_EQ(arm.collisionChecks(),
+                  plan.search.stats.collision_checks + plan.shortcut->collision_checks);
+        if (plan.shortcut->cost_after < plan.shortcut->cost_before) ++shortened;
+      }
+    }
+  }
+  EXPECT_GT(shortened, 0);
+}
+
+// Bad shortcut limits are misuse, refused before anything is searched.
+TEST(LatticePlanner, RejectsBadShortcutLimitsBeforeSearching) {
+  const Lattice lattice(32, test::toyJointRanges(2));
+  ToyArm arm({1.0, 1.0}, {});
+  const ArmReach reach{arm.reachFromJoint(), {0, 0}};
+  LatticePlannerOptions options;
+  options.shortcut_limits.max_window = 1;
+  EXPECT_THROW(planOnLattice(lattice, arm, reach, {{0, 0}, ConfigurationGoal{{2, 0}}}, options),
+               std::invalid_argument);
+  options = {};
+  options.shortcut_limits.max_passes = 0;
+  options.shortcut = false;  // refused even when it would not run
+  EXPECT_THROW(planOnLattice(lattice, arm, reach, {{0, 0}, ConfigurationGoal{{2, 0}}}, options),
+               std::invalid_argument);
+  EXPECT_EQ(arm.collisionChecks(), 0u);
+}
+
 }  // namespace
 }  // namespace mpm

@@ -40,6 +40,7 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
   if (const auto* cfg = std::get_if<ConfigurationGoal>(&task.goal)) {
     requireOnLattice(lattice, cfg->config, "goal");
   }
+  requireValid(options.shortcut_limits);
   const double step = maxEndEffectorStep(reach.from_joint, lattice.delta());
   LatticeProblem problem(lattice, checker, task.goal, options.problem, step);
   const std::uint64_t checks_before = checker.collisionChecks();
@@ -75,6 +76,13 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
 
   plan.search = bestFirstSearch(problem, problem.startKey(task.start), options.search);
   plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
+  if (options.shortcut && options.search.weight > 1.0 &&
+      plan.search.status == SearchStatus::kSolved) {
+    PathShortcutOptions limits = options.shortcut_limits;
+    limits.stop = options.search.stop;
+    plan.shortcut = shortcutPath(problem, plan.search.path, limits);
+    plan.search.cost = plan.shortcut->cost_after;
+  }
   for (StateKey key : plan.search.path) plan.path.push_back(lattice.decode(key));
   switch (plan.search.status) {
     case SearchStatus::kSolved:

@@ -62,6 +62,8 @@ std::vector<TaskRecord> generateTasks(const Lattice& lattice, ArmChecker& checke
   // expansions, the pocket check's budget is in its expansions, and the same options must
   // keep giving the same bytes.
   planner.problem.prefix_heuristic = false;
+  // Only whether a path exists matters here, not how short a WA* path is.
+  planner.shortcut = false;
   // A configuration-validity oracle that shares nothing with the searches below.
   LatticeProblem oracle(lattice, checker, ConfigurationGoal{LatticeConfig(lattice.dof(), 0)},
                         planner.problem, 1.0);

@@ -1,14 +1,16 @@
 #pragma once
 // One call from a task to a plan: validates the task, builds the LatticeProblem, runs the
-// best-first search and turns keys back into configurations.
+// best-first search, shortcuts a Weighted A* path and turns keys back into configurations.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mpm/lattice/arm_checker.h"
 #include "mpm/lattice/lattice.h"
 #include "mpm/lattice/lattice_problem.h"
+#include "mpm/lattice/path_shortcut.h"
 #include "mpm/lattice/task.h"
 #include "mpm/search/best_first_search.h"
 
@@ -17,12 +19,21 @@ namespace mpm {
 struct LatticePlannerOptions {
   LatticeProblemOptions problem;
   SearchOptions search;
+  /// Shortcut the path of a Weighted A* search (search.weight > 1), which detours where the
+  /// weighted heuristic drew the search on (path_shortcut.h). At w = 1 (A*, Lazy A*) the
+  /// path is optimal already: nothing could be gained, so nothing is done.
+  bool shortcut = true;
+  /// The shortcut's limits; the search's stop callback stops it too.
+  PathShortcutOptions shortcut_limits;
 };
 
 struct LatticePlan {
-  SearchResult search;              ///< status, cost, statistics (path keys included)
-  std::vector<LatticeConfig> path;  ///< start first; empty unless solved
-  std::string message;              ///< why, for every status but kSolved
+  /// Status and statistics of the search; path keys and cost of the plan (after the
+  /// shortcut, when there was one).
+  SearchResult search;
+  std::vector<LatticeConfig> path;            ///< start first; empty unless solved
+  std::string message;                        ///< why, for every status but kSolved
+  std::optional<PathShortcutStats> shortcut;  ///< when the path was shortcut
 };
 
 /// What the planner needs to know of the arm's geometry besides collisions.
@@ -35,8 +46,9 @@ struct ArmReach {
 };
 
 /// Throws std::invalid_argument for misuse: a start or goal configuration with the wrong
-/// joint count or off the lattice's ranges, bad options. A start or goal in collision, or an
-/// xy goal out of reach, is an outcome (kInvalidStart / kInvalidGoal) with a message.
+/// joint count or off the lattice's ranges, bad options (shortcut limits included). A start or goal
+/// in collision, or an xy goal out of reach, is an outcome (kInvalidStart / kInvalidGoal) with a
+/// message.
 LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const ArmReach& reach,
                           const LatticeTask& task, const LatticePlannerOptions& options);
 
