@@ -95,6 +95,8 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si) : ob::Planner(
                        &LatticePlanner::getTimeLimit, "0.:1.:86400.");
   declareParam<bool>("prefix_heuristic", this, &LatticePlanner::setPrefixHeuristic,
                      &LatticePlanner::getPrefixHeuristic, "0,1");
+  declareParam<bool>("shortcut", this, &LatticePlanner::setShortcut, &LatticePlanner::getShortcut,
+                     "0,1");
   declareParam<bool>("export_tree", this, &LatticePlanner::setExportTree,
                      &LatticePlanner::getExportTree, "0,1");
 
@@ -192,6 +194,9 @@ void LatticePlanner::clear() {
   has_start_key_ = false;
   status_ = SearchStatus::kNoPath;
   stats_ = SearchStats{};
+  shortcut_stats_.reset();
+  search_cost_ = 0.0;
+  goal_key_ = 0;
   message_.clear();
   expansions_ = 0;
   edge_evaluations_ = 0;
@@ -382,9 +387,10 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   }
   const double limit = time_limit_;
   options.stop = [&ptc, begin, limit] {
-    return ptc() || (limit > 0.0 && std::chrono::duration<double>(
-                                        std::chrono::steady_clock::now() - begin)
-                                            .count() >= limit);
+    return ptc() ||
+           (limit > 0.0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >=
+                limit);
   };
 
   start_key_ = problem.startKey(start_config);
@@ -418,6 +424,16 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
                       std::to_string(units_) + " units per turn)");
   }
 
+  search_cost_ = result.cost;
+  goal_key_ = path_keys_.back();
+  double cost = result.cost;
+  if (shortcut_ && weight_ > 1.0) {
+    PathShortcutOptions limits;
+    limits.stop = options.stop;
+    shortcut_stats_ = shortcutPath(problem, path_keys_, limits);
+    cost = shortcut_stats_->cost_after;
+  }
+
   auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
   for (StateKey key : path_keys_) {
     lattice.decode(key, config.data());
@@ -442,10 +458,11 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     }
     if (join_goal) exact_goal_ = si_->cloneState(exact_goal);
   }
-  best_cost_ = result.cost;
+  best_cost_ = cost;
   pdef_->addSolutionPath(path, false, 0.0, getName());
-  OMPL_INFORM("%s: solved, lattice cost %g, %llu expansions, %llu collision checks",
-              getName().c_str(), result.cost, static_cast<unsigned long long>(stats_.expansions),
+  OMPL_INFORM("%s: solved, lattice cost %g (search %g), %llu expansions, %llu collision checks",
+              getName().c_str(), cost, result.cost,
+              static_cast<unsigned long long>(stats_.expansions),
               static_cast<unsigned long long>(stats_.collision_checks));
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
@@ -461,6 +478,14 @@ void LatticePlanner::getPlannerData(ob::PlannerData& data) const {
   data.properties["search_status VARCHAR"] = toString(status_);
   if (status_ == SearchStatus::kSolved) {
     data.properties["lattice_cost REAL"] = ompl::toString(best_cost_.load());
+    data.properties["search_cost REAL"] = ompl::toString(search_cost_);
+  }
+  if (shortcut_stats_) {
+    data.properties["shortcut_edge_checks INTEGER"] =
+        std::to_string(shortcut_stats_->edges_checked);
+    data.properties["shortcut_collision_checks INTEGER"] =
+        std::to_string(shortcut_stats_->collision_checks);
+    data.properties["shortcut_time REAL"] = ompl::toString(shortcut_stats_->time_ms / 1000.0);
   }
   if (!has_start_key_) return;
   const Lattice& lattice = *lattice_;
@@ -489,11 +514,14 @@ void LatticePlanner::getPlannerData(ob::PlannerData& data) const {
     data.addStartVertex(vertexOf(start_key_));
   }
   if (!path_keys_.empty()) {
+    // The same configuration either way; with the smooth cost model the keys also hold the
+    // move into it, which a shortcut may change.
+    const StateKey goal = export_tree_ ? goal_key_ : path_keys_.back();
     if (exact_goal_ != nullptr) {
       data.addGoalVertex(ob::PlannerDataVertex(exact_goal_));
-      data.addEdge(vertexOf(path_keys_.back()), ob::PlannerDataVertex(exact_goal_));
+      data.addEdge(vertexOf(goal), ob::PlannerDataVertex(exact_goal_));
     } else {
-      data.addGoalVertex(vertexOf(path_keys_.back()));
+      data.addGoalVertex(vertexOf(goal));
     }
   }
 }

@@ -220,6 +220,7 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
                                                                    {"max_expansions", "12345"},
                                                                    {"max_memory_mb", "512"},
                                                                    {"prefix_heuristic", "0"},
+                                                                   {"shortcut", "0"},
                                                                    {"time_limit", "2.5"},
                                                                    {"export_tree", "0"}};
   std::vector<std::string> names;
@@ -240,6 +241,7 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
   EXPECT_EQ(planner.getMaxExpansions(), 12345u);
   EXPECT_FALSE(planner.getExportTree());
   EXPECT_FALSE(planner.getPrefixHeuristic());
+  EXPECT_FALSE(planner.getShortcut());
   // Bad values are refused and leave the parameter as it was.
   for (const auto& [name, value] :
        std::vector<std::pair<std::string, std::string>>{{"weight", "0.5"},
@@ -253,6 +255,59 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
     const std::string before = param(planner, name);
     EXPECT_FALSE(planner.params().setParam(name, value)) << name << " = " << value;
     EXPECT_EQ(param(planner, name), before) << name;
+  }
+}
+
+// Weighted A* paths are shortcut as the lattice layer shortcuts them (the same path), unless
+// the parameter says no; the result is still a path of lattice moves valid at the resolution.
+// The paper's first 2-link task, whose WA* path the shortcut shortens.
+TEST_F(LatticePlannerTest, ShortcutsWeightedAStarPathsLikeTheLatticeLayer) {
+  const auto scene = mujoco::Scene::load(mujoco::SceneSource::fromParts(
+      scenePath("robots/arm2_cylinder.xml"), scenePath("maps/experiment_first.xml")));
+  const auto si = makeSpaceInformation(scene);
+  const std::vector<double> start = {0.0, 0.0}, goal = {-57 * kDelta, 21 * kDelta};
+  const Lattice lattice(256, scene->jointRanges());
+  const auto checker = mujoco::makeArmChecker(scene);
+  const LatticeTask task{lattice.nearest(start), ConfigurationGoal{lattice.nearest(goal)}};
+  for (const bool shortcut : {true, false}) {
+    SCOPED_TRACE(shortcut ? "shortcut" : "as searched");
+    auto ss = cfgSetup(si, start, goal);
+    planner_->setWeight(2.0);
+    planner_->setShortcut(shortcut);
+    ASSERT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION) << planner_->message();
+    LatticePlannerOptions options;
+    options.search.weight = 2.0;
+    options.shortcut = shortcut;
+    const LatticePlan core = planOnLattice(lattice, *checker, scene->reach(), task, options);
+    ASSERT_EQ(core.search.status, SearchStatus::kSolved);
+    EXPECT_EQ(planner_->latticeCost(), core.search.cost);
+    const og::PathGeometric& path = ss->getSolutionPath();
+    ASSERT_EQ(path.getStateCount(), core.path.size());
+    for (std::size_t k = 0; k < core.path.size(); ++k) {
+      EXPECT_EQ(toJoints(*si->getStateSpace(), path.getState(k)), lattice.toRadians(core.path[k]))
+          << k;
+    }
+    EXPECT_NEAR(latticePathCost(path), core.search.cost, 1e-9);
+    expectValidAtEightChecks(si, path);
+    ob::PlannerData data(si);
+    planner_->getPlannerData(data);
+    ASSERT_EQ(planner_->shortcutStats().has_value(), shortcut);
+    if (shortcut) {
+      const PathShortcutStats& stats = *planner_->shortcutStats();
+      EXPECT_LT(stats.cost_after, stats.cost_before);
+      EXPECT_EQ(std::stod(data.properties["search_cost REAL"]), stats.cost_before);
+      EXPECT_EQ(data.properties["shortcut_edge_checks INTEGER"],
+                std::to_string(stats.edges_checked));
+      EXPECT_EQ(data.properties["shortcut_collision_checks INTEGER"],
+                std::to_string(stats.collision_checks));
+      EXPECT_EQ(data.properties.count("shortcut_time REAL"), 1u);
+    } else {
+      EXPECT_EQ(data.properties["search_cost REAL"], data.properties["lattice_cost REAL"]);
+      EXPECT_EQ(data.properties.count("shortcut_edge_checks INTEGER"), 0u);
+    }
+    EXPECT_EQ(std::stod(data.properties["lattice_cost REAL"]), core.search.cost);
+    // The exported tree is the search's: its goal is where the search's path ended.
+    EXPECT_EQ(data.numGoalVertices(), 1u);
   }
 }
 

@@ -21,6 +21,11 @@
 // motion; both joins are checked with si->checkMotion, and an invalid one fails the solve
 // with INVALID_START / INVALID_GOAL and a message (OMPL_ERROR and message()).
 //
+// A Weighted A* path (weight > 1) is shortcut on the lattice before it is returned
+// (mpm/lattice/path_shortcut.h: cheaper staircases between two of its configurations, every
+// move checked as the search checks its edges), unless the parameter shortcut is 0; the
+// time it takes is part of solve(). At weight 1 the path is optimal and stays as it is.
+//
 // Statuses: EXACT_SOLUTION; TIMEOUT when the termination condition (polled before every
 // expansion), max_expansions or max_memory_mb stopped the search; INVALID_START and
 // INVALID_GOAL; and, when the reachable lattice was exhausted without reaching the goal,
@@ -33,6 +38,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -41,6 +47,7 @@
 
 #include "mpm/lattice/cost_model.h"
 #include "mpm/lattice/lattice.h"
+#include "mpm/lattice/path_shortcut.h"
 #include "mpm/search/search_result.h"
 
 namespace mpm::bridge {
@@ -59,8 +66,11 @@ class LatticePlanner : public ompl::base::Planner {
   /// The last search's tree (every state reached, an edge from its parent; the start and the
   /// goal marked, with the joins to off-lattice start and goal states) and its statistics as
   /// properties: "expansions INTEGER", "generated INTEGER", "edge_evaluations INTEGER",
-  /// "collision_checks INTEGER", "lattice_cost REAL" (when solved), "lattice_exhausted
-  /// BOOLEAN" and "search_status VARCHAR".
+  /// "collision_checks INTEGER" (the search's), "lattice_cost REAL" and "search_cost REAL"
+  /// (when solved: the path's cost and the search's, before the shortcut), "shortcut_edge_checks
+  /// INTEGER", "shortcut_collision_checks INTEGER" and "shortcut_time REAL" (seconds; when the
+  /// path was shortcut), "lattice_exhausted BOOLEAN" and "search_status VARCHAR". The tree is
+  /// the search's: a shortcut path's states need not be in it.
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
   // Parameters, declared with declareParam so Benchmark logs them. Setters throw
@@ -86,6 +96,9 @@ class LatticePlanner : public ompl::base::Planner {
   void setTimeLimit(double seconds);
   double getTimeLimit() const { return time_limit_; }
   bool getPrefixHeuristic() const { return prefix_heuristic_; }
+  /// Shortcut Weighted A* paths (default; no effect at weight 1, whose paths are optimal).
+  void setShortcut(bool on) { shortcut_ = on; }
+  bool getShortcut() const { return shortcut_; }
   /// GoalState goals: a lattice configuration within this joint-space distance (radians,
   /// si->distance) of the goal ends the search; 0: the nearest lattice configuration.
   void setGoalTolerance(double radians);
@@ -102,6 +115,8 @@ class LatticePlanner : public ompl::base::Planner {
   /// The last solve's search outcome, statistics and (for every failure) message.
   SearchStatus searchStatus() const { return status_; }
   const SearchStats& searchStats() const { return stats_; }
+  /// The last solve's shortcut, if the path was shortcut.
+  const std::optional<PathShortcutStats>& shortcutStats() const { return shortcut_stats_; }
   const std::string& message() const { return message_; }
   /// Lattice cost of the last solution (in units of the cost model), infinity if none.
   double latticeCost() const { return best_cost_.load(); }
@@ -119,6 +134,7 @@ class LatticePlanner : public ompl::base::Planner {
   std::string cost_model_ = "unit";
   double smoothness_ = 1.0;
   bool prefix_heuristic_ = true;
+  bool shortcut_ = true;
   double time_limit_ = 0.0;
   double goal_tolerance_ = 0.0;
   std::uint64_t max_expansions_ = 0;
@@ -129,10 +145,13 @@ class LatticePlanner : public ompl::base::Planner {
   bool has_run_ = false;
   SearchStatus status_ = SearchStatus::kNoPath;
   SearchStats stats_;
+  std::optional<PathShortcutStats> shortcut_stats_;
+  double search_cost_ = 0.0;
   std::string message_;
   std::unique_ptr<Lattice> lattice_;
   std::unordered_map<StateKey, StateKey> parents_;  ///< search tree, child -> parent
-  std::vector<StateKey> path_keys_;
+  std::vector<StateKey> path_keys_;                 ///< the solution, after the shortcut
+  StateKey goal_key_ = 0;                           ///< where the search's path ends, in its tree
   StateKey start_key_ = 0;
   bool has_start_key_ = false;
   /// The exact start and goal states when they are off the lattice (joined by a motion; the
