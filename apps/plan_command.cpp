@@ -25,7 +25,7 @@ const char kUsage[] =
     "usage: mpm plan [scene options] --start a,b,... (--goal c,d,... | --goal-xy x,y\n"
     "                [--goal-tolerance E]) [--planner astar|wastar|lazy-astar] [--weight W]\n"
     "                [--units U] [--checks-per-step C] [--cost unit|smooth] [--smoothness c]\n"
-    "                [--heuristic prefix|l1]\n"
+    "                [--heuristic prefix|l1] [--no-shortcut]\n"
     "                [--time-limit S] [--max-expansions N] [--memory-limit MB] [--json]\n"
     "                [--path-out FILE]\n"
     "Plans on the lattice of joint angles (U steps per turn) from --start to a goal\n"
@@ -40,6 +40,9 @@ const char kUsage[] =
     "  --heuristic H         cfg goals: prefix (default: joint distance around where the\n"
     "                        links nearest the base collide) or l1 (joint distance only);\n"
     "                        the same optimal cost either way\n"
+    "  --no-shortcut         keep a WA* path as the search found it (default: shortcut it\n"
+    "                        on the lattice, every move checked as the search checks them;\n"
+    "                        A* paths are optimal and never shortcut)\n"
     "  --goal-tolerance E    xy goal radius in metres (default 0.05)\n"
     "  --time-limit S        wall-clock seconds (default 60)\n"
     "  --max-expansions N    stop after N expansions\n"
@@ -113,6 +116,11 @@ void printSummary(std::ostream& out, const LatticePlan& plan, const PlannerChoic
       << s.edge_evaluations << ", collision checks " << s.collision_checks << "\n"
       << "time " << s.time_total_ms << " ms (collision checking " << s.time_edge_checks_ms
       << " ms), search memory " << s.memory_bytes / 1024 << " KiB\n";
+  if (const auto& sc = plan.shortcut) {
+    out << "shortcut: cost " << sc->cost_before << " -> " << sc->cost_after << " (" << sc->shortcuts
+        << " sub-paths replaced), " << sc->edges_checked << " edges checked, "
+        << sc->collision_checks << " collision checks, " << sc->time_ms << " ms\n";
+  }
 }
 
 int runPlan(const std::vector<std::string>& argv) {
@@ -121,7 +129,7 @@ int runPlan(const std::vector<std::string>& argv) {
                                   "cost",         "smoothness", "time-limit", "max-expansions",
                                   "memory-limit", "path-out",   "heuristic"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
-  const cli::Arguments args(argv, valued, {"json"});
+  const cli::Arguments args(argv, valued, {"json", "no-shortcut"});
 
   const PlannerChoice planner = choosePlanner(args);
   const int units = static_cast<int>(args.integer("units", Lattice::kDefaultUnits, 4, 1 << 16));
@@ -170,6 +178,7 @@ int runPlan(const std::vector<std::string>& argv) {
   options.problem.checks_per_step = checks;
   options.problem.cost = cost;
   options.problem.prefix_heuristic = prefix_heuristic;
+  options.shortcut = !args.flag("no-shortcut");
   options.search.weight = planner.weight;
   options.search.lazy = planner.lazy;
   if (max_expansions > 0)
@@ -197,6 +206,7 @@ int runPlan(const std::vector<std::string>& argv) {
                                     {"checks_per_step", checks},
                                     {"cost_model", cost.name()},
                                     {"heuristic", heuristic},
+                                    {"shortcut", options.shortcut},
                                     {"start_units", task.start}};
   if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();
   if (const auto* g = std::get_if<ConfigurationGoal>(&task.goal)) {

@@ -15,6 +15,19 @@ nlohmann::ordered_json statsToJson(const SearchStats& s) {
           {"time_other_ms", s.time_total_ms - s.time_edge_checks_ms}};
 }
 
+// time_ms last: tests strip the timing fields together with the comma before them.
+nlohmann::ordered_json shortcutToJson(const PathShortcutStats& s) {
+  return {{"cost_before", s.cost_before},
+          {"cost_after", s.cost_after},
+          {"shortcuts", s.shortcuts},
+          {"candidates", s.candidates},
+          {"edges_checked", s.edges_checked},
+          {"collision_checks", s.collision_checks},
+          {"passes", s.passes},
+          {"stopped", s.stopped},
+          {"time_ms", s.time_ms}};
+}
+
 nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& plan) {
   nlohmann::ordered_json j;
   j["status"] = toString(plan.search.status);
@@ -33,6 +46,7 @@ nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& pla
   j["path_units"] = units;
   j["path"] = radians;
   j["stats"] = statsToJson(plan.search.stats);
+  j["stats"]["shortcut"] = plan.shortcut ? shortcutToJson(*plan.shortcut) : nullptr;
   return j;
 }
 

@@ -11,7 +11,9 @@
 namespace mpm::apps {
 
 nlohmann::ordered_json statsToJson(const SearchStats& stats);
-/// status, cost, path_units, path (radians), stats, and message when not solved.
+nlohmann::ordered_json shortcutToJson(const PathShortcutStats& stats);
+/// status, cost, path_units, path (radians), stats (the search's, and "shortcut": the
+/// shortcut's or null), and message when not solved.
 nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& plan);
 
 /// Pretty but compact: one top-level key a line, lists of lists one inner list a line

@@ -27,14 +27,15 @@ const char kUsage[] =
     "usage: mpm_lattice_benchmark [scene options] [--count N] [--seed S] [--units U]\n"
     "                             [--checks-per-step C] [--kind cfg|xy] [--planners LIST]\n"
     "                             [--tasks FILE [--first N]] [--time-limit S]\n"
-    "                             [--heuristic prefix|l1]\n"
+    "                             [--heuristic prefix|l1] [--no-shortcut]\n"
     "  --tasks FILE: a task set (.json) or a paper task file (.scen) instead of random tasks\n"
     "  --first N: only the first N tasks of FILE\n"
     "  LIST: comma-separated from astar, wastarW (W >= 1, e.g. wastar2, wastar5), lazy-astar\n"
     "        (default: astar,wastar2,wastar10,lazy-astar)\n"
     "  --heuristic: cfg goals' heuristic, as mpm plan's (default prefix)\n"
     "  --prefix-cells N: the prefix lattice's largest size (default 2^18; 2^24 covers three\n"
-    "        joints at 256 units)\n";
+    "        joints at 256 units)\n"
+    "  --no-shortcut: keep WA*'s paths as the search found them (mpm plan --no-shortcut)\n";
 
 struct PlannerSpec {
   std::string name;
@@ -54,7 +55,7 @@ int run(const std::vector<std::string>& argv) {
                                   "kind",  "planners",  "tasks",       "time-limit",
                                   "first", "heuristic", "prefix-cells"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
-  const cli::Arguments args(argv, valued, {});
+  const cli::Arguments args(argv, valued, {"no-shortcut"});
   const int count = static_cast<int>(args.integer("count", 200, 1, 1000000));
   const auto seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1L << 62));
   const int units = static_cast<int>(args.integer("units", Lattice::kDefaultUnits, 4, 1 << 16));
@@ -96,6 +97,7 @@ int run(const std::vector<std::string>& argv) {
   base.problem.prefix_heuristic = prefix_heuristic;
   base.problem.prefix_cells = static_cast<std::size_t>(
       args.integer("prefix-cells", static_cast<long>(base.problem.prefix_cells), 1, 1L << 31));
+  base.shortcut = !args.flag("no-shortcut");
 
   // The tasks, and the optimum of each where known (A* at w = 1 otherwise).
   std::vector<TaskRecord> tasks;
@@ -142,6 +144,10 @@ int run(const std::vector<std::string>& argv) {
     std::vector<double> ms;
     double expansions = 0, checks_total = 0, check_ms = 0, ratio = 0;
     int solved = 0, with_optimum = 0, invalid = 0;
+    // The shortcut's share, over the solved tasks whose path it shortcut.
+    std::vector<double> shortcut_ms;
+    double raw_ratio = 0, shortcut_ratio = 0, shortcut_edges = 0, shortcut_checks = 0;
+    int shortcut_with_optimum = 0;
     for (TaskRecord& r : tasks) {
       const auto begin = std::chrono::steady_clock::now();
       const auto deadline = begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -167,6 +173,16 @@ int run(const std::vector<std::string>& argv) {
         ratio += plan.search.cost / *r.optimal_cost;
         ++with_optimum;
       }
+      if (const auto& sc = plan.shortcut) {
+        shortcut_ms.push_back(sc->time_ms);
+        shortcut_edges += sc->edges_checked;
+        shortcut_checks += sc->collision_checks;
+        if (r.optimal_cost) {
+          raw_ratio += sc->cost_before / *r.optimal_cost;
+          shortcut_ratio += sc->cost_after / *r.optimal_cost;
+          ++shortcut_with_optimum;
+        }
+      }
     }
     if (ms.empty()) {
       std::cout << p.name << ": no valid task\n";
@@ -185,9 +201,18 @@ int run(const std::vector<std::string>& argv) {
               << std::setw(12) << (with_optimum ? ratio / with_optimum : 0.0);
     if (invalid) std::cout << "  (" << invalid << " tasks with a colliding start or goal skipped)";
     std::cout << "\n";
+    if (!shortcut_ms.empty()) {
+      const double paths = static_cast<double>(shortcut_ms.size());
+      std::cout << "  shortcut of " << shortcut_ms.size() << " paths: cost/opt "
+                << (shortcut_with_optimum ? raw_ratio / shortcut_with_optimum : 0.0) << " -> "
+                << (shortcut_with_optimum ? shortcut_ratio / shortcut_with_optimum : 0.0)
+                << ", median " << std::setprecision(3) << percentile(shortcut_ms, 0.5)
+                << " ms, mean " << std::setprecision(0) << shortcut_edges / paths
+                << " edges checked, " << shortcut_checks / paths << " collision checks\n";
+    }
   }
-  std::cout << "times over all valid tasks (an unsolved one counts with the time it ran); "
-               "cost/opt over solved tasks with a known optimum\n";
+  std::cout << "times over all valid tasks (an unsolved one counts with the time it ran), the "
+               "shortcut included; cost/opt over solved tasks with a known optimum\n";
   return 0;
 }
 

@@ -38,6 +38,40 @@ TEST(PlanCommand, JsonHasTheDocumentedShape) {
   EXPECT_EQ(j["request"]["units"], 256);
 }
 
+// WA* paths are shortcut unless --no-shortcut; A* paths never are. The shortcut's statistics
+// sit in stats.shortcut (null when there was none), the search's fields stay the search's.
+TEST(PlanCommand, WeightedAStarPathsAreShortcut) {
+  const std::string wastar = "plan " + kFirstMap + " " + kTask + " --checks-per-step 1 --json";
+  const auto a = runMpm(wastar + " --planner wastar");
+  const auto b = runMpm(wastar + " --planner wastar --no-shortcut");
+  const auto c = runMpm(wastar);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const auto shortcut = nlohmann::json::parse(a.out), searched = nlohmann::json::parse(b.out),
+             optimal = nlohmann::json::parse(c.out);
+  const auto& stats = shortcut["stats"]["shortcut"];
+  ASSERT_TRUE(stats.is_object()) << a.out;
+  for (const char* key : {"cost_before", "cost_after", "shortcuts", "candidates", "edges_checked",
+                          "collision_checks", "passes", "stopped", "time_ms"}) {
+    EXPECT_TRUE(stats.contains(key)) << key;
+  }
+  EXPECT_EQ(stats["cost_before"], searched["cost"]);
+  EXPECT_EQ(stats["cost_after"], shortcut["cost"]);
+  EXPECT_LT(shortcut["cost"].get<double>(), searched["cost"].get<double>());
+  EXPECT_GE(shortcut["cost"].get<double>(), optimal["cost"].get<double>());
+  EXPECT_EQ(shortcut["path_units"].size(), shortcut["cost"].get<std::size_t>() + 1);
+  EXPECT_EQ(shortcut["path_units"].front(), searched["path_units"].front());
+  EXPECT_EQ(shortcut["path_units"].back(), searched["path_units"].back());
+  EXPECT_EQ(shortcut["stats"]["expansions"], searched["stats"]["expansions"]);
+  EXPECT_EQ(shortcut["stats"]["collision_checks"], searched["stats"]["collision_checks"]);
+  EXPECT_TRUE(shortcut["request"]["shortcut"].get<bool>());
+  EXPECT_TRUE(searched["stats"]["shortcut"].is_null());
+  EXPECT_FALSE(searched["request"]["shortcut"].get<bool>());
+  EXPECT_TRUE(optimal["stats"]["shortcut"].is_null());
+  EXPECT_TRUE(optimal["request"]["shortcut"].get<bool>());
+}
+
 TEST(PlanCommand, SameCommandSameAnswer) {
   auto strip = [](std::string out) {
     auto j = nlohmann::json::parse(out);

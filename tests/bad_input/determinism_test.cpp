@@ -1,7 +1,7 @@
 // The same command prints the same bytes (docs/CLI.md), timing fields aside: `mpm plan
-// --json` with cfg and xy goals, A* and Lazy A*, and `mpm tasks`. The timing fields are
-// stats.time_ms, stats.time_collision_ms and stats.time_other_ms of a plan (wall clock);
-// a task set has none.
+// --json` with cfg and xy goals, A*, Lazy A* and WA* (whose path is shortcut), and `mpm
+// tasks`. The timing fields are stats.time_ms, stats.time_collision_ms, stats.time_other_ms
+// and stats.shortcut.time_ms of a plan (wall clock); a task set has none.
 #include <regex>
 
 #include "bad_input.h"
@@ -26,7 +26,7 @@ TEST(Determinism, TimingsAreTheOnlyFieldsRemoved) {
 TEST(Determinism, PlanPrintsTheSameBytesTwice) {
   const std::string goals[] = {"--goal-xy -1,1.2", "--goal 1.0062913968529805,-0.4908738521234052"};
   for (const std::string& goal : goals) {
-    for (const std::string planner : {"astar", "lazy-astar"}) {
+    for (const std::string planner : {"astar", "lazy-astar", "wastar"}) {
       const std::string args = "plan --start 0,0 " + goal + " --planner " + planner + " --json";
       const CommandResult a = runMpm(args), b = runMpm(args);
       SCOPED_TRACE(args);
