@@ -91,17 +91,13 @@ bool Lattice::contains(const LatticeConfig& config) const {
   return true;
 }
 
-int Lattice::stepped(std::size_t i, int value, int sign) const {
-  const int v = value + sign;
-  if (v <= max_[i] && v >= min_[i]) return v;
-  if (!joints_[i].wraps) return kOffRange;
-  return v > max_[i] ? min_[i] : max_[i];
-}
-
 bool Lattice::applyAction(int* config, int action) const {
   const int i = actionJoint(action);
-  const int v = stepped(i, config[i], actionSign(action));
-  if (v == kOffRange) return false;
+  int v = config[i] + actionSign(action);
+  if (v > max_[i] || v < min_[i]) {
+    if (!joints_[i].wraps) return false;
+    v = v > max_[i] ? min_[i] : max_[i];
+  }
   config[i] = v;
   return true;
 }
@@ -109,11 +105,14 @@ bool Lattice::applyAction(int* config, int action) const {
 int Lattice::actionBetween(const int* from, const int* to) const {
   int action = -1;
   for (std::size_t i = 0; i < dof(); ++i) {
-    if (from[i] == to[i]) continue;
-    if (action >= 0 || to[i] == kOffRange) return -1;  // a second joint moves, or off range
-    if (stepped(i, from[i], 1) == to[i]) {
+    const int d = to[i] - from[i];
+    if (d == 0) continue;
+    if (action >= 0) return -1;  // a second joint moves
+    // +1, or a wrap from the top of the range to its bottom; -1, or the other wrap.
+    const bool wrap = joints_[i].wraps;
+    if (d == 1 || (wrap && d == min_[i] - max_[i])) {
       action = static_cast<int>(2 * i);
-    } else if (stepped(i, from[i], -1) == to[i]) {
+    } else if (d == -1 || (wrap && d == max_[i] - min_[i])) {
       action = static_cast<int>(2 * i + 1);
     } else {
       return -1;

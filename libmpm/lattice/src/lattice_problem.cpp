@@ -16,6 +16,7 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
       options_(options),
       max_ee_step_(max_ee_step),
       keep_action_(options.cost.needsPreviousAction()),
+      no_action_(lattice.noAction()),
       scratch_(lattice.dof()),
       scratch2_(lattice.dof()),
       q_(lattice.dof()),
@@ -56,10 +57,6 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
 
 StateKey LatticeProblem::startKey(const LatticeConfig& config) const {
   return stateKey(config.data(), lattice_.noAction());
-}
-
-StateKey LatticeProblem::stateKey(const int* config, int action) const {
-  return lattice_.encode(config, keep_action_ ? action : lattice_.noAction());
 }
 
 std::uint32_t LatticeProblem::vertex(const int* config) {
@@ -156,8 +153,16 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
 bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
   lattice_.decode(from, scratch_.data());
   lattice_.decode(to, scratch2_.data());
-  const int action = lattice_.actionBetween(scratch_.data(), scratch2_.data());
-  return action < 0 || isMoveFree(scratch_.data(), action);  // < 0: not a successor
+  // `to` is a successor: one joint moved by one (Lattice::actionBetween would also check
+  // that, at a cost this hot path need not pay).
+  for (std::size_t i = 0; i < lattice_.dof(); ++i) {
+    const int d = scratch2_[i] - scratch_[i];
+    if (d == 0) continue;
+    // +1, or a wrap from the top of the range to its bottom.
+    const bool up = d == 1 || d < -1;
+    return isMoveFree(scratch_.data(), static_cast<int>(2 * i + (up ? 0 : 1)));
+  }
+  return true;  // not reached for successors: every move changes one joint
 }
 
 double LatticeProblem::goalDistance(const int* config) {

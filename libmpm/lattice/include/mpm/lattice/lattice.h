@@ -51,8 +51,8 @@ class Lattice {
   bool contains(const LatticeConfig& config) const;
   /// Moves `config` by `action`; false (config untouched) if that leaves a limited range.
   bool applyAction(int* config, int action) const;
-  /// The action that moves `from` to `to` (dof() values each), or -1 if they are not one
-  /// unit move apart.
+  /// The action that moves `from` to `to` (configurations of the lattice), or -1 if they
+  /// are not one unit move apart.
   int actionBetween(const int* from, const int* to) const;
 
   /// Index of joint i nearest to `radians`; wrapping joints are normalised. `snap` receives
@@ -79,11 +79,6 @@ class Lattice {
   StateKey configurationKey(StateKey key) const { return key & config_mask_; }
 
  private:
-  /// Joint i's index one step from `value` by `sign` (+-1), wrapped on a wrapping joint;
-  /// kOffRange when that leaves a limited range.
-  int stepped(std::size_t i, int value, int sign) const;
-  static constexpr int kOffRange = -(1 << 30) - 1;  // below every index (|index| <= 2^30)
-
   int units_;
   double delta_;
   std::vector<JointRange> joints_;

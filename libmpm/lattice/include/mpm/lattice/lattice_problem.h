@@ -53,7 +53,9 @@ class LatticeProblem : public SearchProblem {
   StateKey startKey(const LatticeConfig& config) const;
   /// The search state of `config` reached by `action` (the lattice's noAction() for the
   /// start): the key keeps the action only when the cost model needs it.
-  StateKey stateKey(const int* config, int action) const;
+  StateKey stateKey(const int* config, int action) const {
+    return lattice_.encode(config, keep_action_ ? action : no_action_);
+  }
   /// Whether a configuration is collision-free (cached).
   bool isFree(const int* config);
   bool isFree(const LatticeConfig& config) { return isFree(config.data()); }
@@ -92,6 +94,7 @@ class LatticeProblem : public SearchProblem {
   LatticeProblemOptions options_;
   double max_ee_step_;
   bool keep_action_;
+  int no_action_;  ///< the lattice's noAction(), at hand for stateKey
   std::vector<int> scratch_, scratch2_;
   std::vector<double> q_;
   KeyTable<Vertex> vertices_;
