@@ -27,6 +27,116 @@ struct Path {
   }
 };
 
+// The monotone staircase from a to b that follows the straight segment between them: joint
+// k makes length(k) moves, the short way round, and move m of joint k (m = 0, 1, ...) comes
+// at the fraction (2 m + 1) / (2 length(k)) of the way, where the segment crosses the
+// half-way line between two of its values; moves at the same fraction go lowest joint first.
+class Staircase {
+ public:
+  explicit Staircase(const Lattice& lattice)
+      : lattice_(lattice),
+        a_(lattice.dof()),
+        length_(lattice.dof()),
+        action_(lattice.dof()),
+        count_(lattice.dof()) {}
+
+  /// Sets the ends; returns the number of moves.
+  std::size_t aim(const int* a, const int* b) {
+    const int units = lattice_.units();
+    total_ = 0;
+    for (std::size_t k = 0; k < lattice_.dof(); ++k) {
+      a_[k] = a[k];
+      int diff = b[k] - a[k];
+      if (lattice_.joint(k).wraps) {  // the short way round, + for half a turn
+        if (diff > units / 2) diff -= units;
+        if (diff <= -units / 2) diff += units;
+      }
+      action_[k] = static_cast<int>(2 * k) + (diff < 0 ? 1 : 0);
+      length_[k] = std::abs(diff);
+      total_ += static_cast<std::size_t>(length_[k]);
+    }
+    return total_;
+  }
+
+  int length(std::size_t k) const { return length_[k]; }
+  int action(std::size_t k) const { return action_[k]; }
+
+  /// The configuration after t moves, into `out`, without walking the t moves: the counts
+  /// of the t earliest moves, from the proportional guess corrected move by move.
+  void at(std::size_t t, int* out) {
+    const std::size_t dof = lattice_.dof();
+    std::size_t sum = 0;
+    for (std::size_t k = 0; k < dof; ++k) {
+      const auto l = static_cast<std::size_t>(length_[k]);
+      count_[k] = static_cast<int>(std::min(l, (2 * t * l + total_) / (2 * total_)));
+      sum += static_cast<std::size_t>(count_[k]);
+    }
+    for (;;) {
+      // The earliest move not taken and the latest taken.
+      std::size_t next = dof, latest = dof;
+      for (std::size_t k = 0; k < dof; ++k) {
+        if (count_[k] < length_[k] && (next == dof || before(k, count_[k], next, count_[next]))) {
+          next = k;
+        }
+        if (count_[k] > 0 &&
+            (latest == dof || before(latest, count_[latest] - 1, k, count_[k] - 1))) {
+          latest = k;
+        }
+      }
+      if (sum < t) {
+        ++count_[next], ++sum;
+      } else if (sum > t) {
+        --count_[latest], --sum;
+      } else if (next < dof && latest < dof &&
+                 before(next, count_[next], latest, count_[latest] - 1)) {
+        ++count_[next], --count_[latest];
+      } else {
+        break;
+      }
+    }
+    for (std::size_t k = 0; k < dof; ++k) {
+      int v = a_[k] + (action_[k] % 2 == 0 ? count_[k] : -count_[k]);
+      if (v > lattice_.maxIndex(k)) v -= lattice_.units();  // wrapped: at most half a turn
+      if (v < lattice_.minIndex(k)) v += lattice_.units();
+      out[k] = v;
+    }
+  }
+
+  /// Its moves, in order, and its moves() + 1 configurations (dof() values each), a first.
+  void build(std::vector<int>& moves, std::vector<int>& configs) {
+    const std::size_t dof = lattice_.dof();
+    moves.resize(total_);
+    configs.resize((total_ + 1) * dof);
+    std::copy(a_.begin(), a_.end(), configs.begin());
+    std::fill(count_.begin(), count_.end(), 0);
+    for (std::size_t step = 0; step < total_; ++step) {
+      std::size_t next = dof;
+      for (std::size_t k = 0; k < dof; ++k) {
+        if (count_[k] < length_[k] && (next == dof || before(k, count_[k], next, count_[next]))) {
+          next = k;
+        }
+      }
+      ++count_[next];
+      moves[step] = action_[next];
+      int* row = configs.data() + (step + 1) * dof;
+      std::copy_n(row - dof, dof, row);
+      lattice_.applyAction(row, moves[step]);
+    }
+  }
+
+ private:
+  /// Whether move m of joint j comes before move n of joint k.
+  bool before(std::size_t j, int m, std::size_t k, int n) const {
+    const long long x = static_cast<long long>(2 * m + 1) * length_[k];
+    const long long y = static_cast<long long>(2 * n + 1) * length_[j];
+    return x < y || (x == y && j < k);
+  }
+
+  const Lattice& lattice_;
+  std::vector<int> a_, length_, action_, count_;
+  std::size_t total_ = 0;
+};
+
 class Shortcutter {
  public:
   Shortcutter(LatticeProblem& problem, const PathShortcutOptions& options, PathShortcutStats& stats)
@@ -35,7 +145,9 @@ class Shortcutter {
         cost_(problem.options().cost),
         none_(lattice_.noAction()),
         options_(options),
-        stats_(stats) {}
+        stats_(stats),
+        stairs_(lattice_),
+        config_(lattice_.dof()) {}
 
   double cost(const Path& path) const {
     double sum = 0.0;
@@ -64,7 +176,7 @@ class Shortcutter {
         i += 1;
       } else {
         for (std::size_t t = 0; t < moves_.size(); ++t) {
-          out.push(stairs_.data() + (t + 1) * in.dof, moves_[t]);
+          out.push(configs_.data() + (t + 1) * in.dof, moves_[t]);
         }
         ++stats_.shortcuts;
         i = j;
@@ -75,8 +187,8 @@ class Shortcutter {
 
  private:
   /// Tries the candidates from anchor i of `in`, reached by action `prev` in the path being
-  /// built. Returns the end of the sub-path replaced, its staircase in moves_ and stairs_, or
-  /// 0 if none is.
+  /// built. Returns the end of the sub-path replaced, its staircase in moves_ and configs_,
+  /// or 0 if none is.
   std::size_t shortcutFrom(const Path& in, std::size_t i, int prev) {
     const std::size_t last = std::min(in.moves(), i + options_.max_window);
     const int* a = in.at(i);
@@ -105,97 +217,67 @@ class Shortcutter {
       if (outcome == Outcome::kCostlier) continue;
       best = j;
       best_moves_.swap(moves_);
-      best_stairs_.swap(stairs_);
+      best_configs_.swap(configs_);
     }
     if (best != 0) {
       moves_.swap(best_moves_);
-      stairs_.swap(best_stairs_);
+      configs_.swap(best_configs_);
     }
     return best;
   }
 
   enum class Outcome { kFree, kCostlier, kBlocked };
 
-  /// Builds the staircase from in.at(i) to in.at(j) into moves_ / stairs_ and tells whether
-  /// it makes the path cheaper and, if so, whether every move of it is free.
+  /// Whether the staircase from in.at(i) to in.at(j) makes the path cheaper and, if so,
+  /// whether every move of it is free; if it is, its moves and configurations are in moves_
+  /// and configs_.
   Outcome tryStairs(const Path& in, std::size_t i, std::size_t j, int prev) {
-    buildStairs(in.at(i), in.at(j));
-    const std::size_t n = in.moves();
-    // Price before checking: what the sub-path and the move after it cost, both ways.
+    const std::size_t m = stairs_.aim(in.at(i), in.at(j));
+    // Price before checking: what the sub-path costs and what the staircase would, both with
+    // the move after them when its cost depends on theirs.
     double before = 0.0, after = 0.0;
     int p = prev;
     for (std::size_t k = i + 1; k <= j; ++k) {
       before += cost_.cost(in.actions[k], p, none_);
       p = in.actions[k];
     }
-    p = prev;
-    for (int a : moves_) {
-      after += cost_.cost(a, p, none_);
-      p = a;
-    }
-    if (j < n) {
-      before += cost_.cost(in.actions[j + 1], in.actions[j], none_);
-      after += cost_.cost(in.actions[j + 1], p, none_);
+    bool built = false;
+    if (cost_.needsPreviousAction()) {
+      stairs_.build(moves_, configs_);
+      built = true;
+      p = prev;
+      for (int a : moves_) {
+        after += cost_.cost(a, p, none_);
+        p = a;
+      }
+      if (j < in.moves()) {
+        before += cost_.cost(in.actions[j + 1], in.actions[j], none_);
+        after += cost_.cost(in.actions[j + 1], p, none_);
+      }
+    } else {
+      for (std::size_t k = 0; k < lattice_.dof(); ++k) {
+        after += stairs_.length(k) * cost_.cost(stairs_.action(k), none_, none_);
+      }
     }
     if (!(after < before - kCostSlack)) return Outcome::kCostlier;
     ++stats_.candidates;
     // The configurations first, coarse to fine: the ends lie on the path and are free, the
     // middle is where a staircase leaves it farthest, and isMoveFree may only be asked from a
     // configuration known to be free.
-    const std::size_t m = moves_.size();
     std::size_t top = 1;
     while (top * 2 < m) top *= 2;
     for (std::size_t stride = top; stride >= 1; stride /= 2) {
       for (std::size_t t = stride; t < m; t += 2 * stride) {
-        if (!problem_.isFree(stairs_.data() + t * in.dof)) return Outcome::kBlocked;
+        stairs_.at(t, config_.data());
+        if (!problem_.isFree(config_.data())) return Outcome::kBlocked;
       }
     }
+    if (!built) stairs_.build(moves_, configs_);
     for (std::size_t t = 0; t < m; ++t) {
       ++stats_.edges_checked;
-      if (!problem_.isMoveFree(stairs_.data() + t * in.dof, moves_[t])) return Outcome::kBlocked;
+      if (!problem_.isMoveFree(configs_.data() + t * in.dof, moves_[t])) return Outcome::kBlocked;
     }
     return Outcome::kFree;
-  }
-
-  /// The staircase from a to b: each joint's moves spread along the way in proportion, the
-  /// next move always that of the joint whose next half-way line the segment crosses first
-  /// (ties: the lowest joint). stairs_ holds its m + 1 configurations, a first.
-  void buildStairs(const int* a, const int* b) {
-    const std::size_t dof = lattice_.dof();
-    const int units = lattice_.units();
-    length_.assign(dof, 0);
-    done_.assign(dof, 0);
-    sign_.assign(dof, 1);
-    std::size_t total = 0;
-    for (std::size_t k = 0; k < dof; ++k) {
-      int diff = b[k] - a[k];
-      if (lattice_.joint(k).wraps) {  // the short way round, + for half a turn
-        if (diff > units / 2) diff -= units;
-        if (diff <= -units / 2) diff += units;
-      }
-      sign_[k] = diff < 0 ? -1 : 1;
-      length_[k] = std::abs(diff);
-      total += length_[k];
-    }
-    moves_.resize(total);
-    stairs_.resize((total + 1) * dof);
-    std::copy(a, a + dof, stairs_.begin());
-    for (std::size_t step = 0; step < total; ++step) {
-      std::size_t best = dof;
-      for (std::size_t k = 0; k < dof; ++k) {
-        if (done_[k] == length_[k]) continue;
-        // Joint k's next half-way line is at fraction (2 done + 1) / (2 length).
-        if (best == dof || static_cast<long long>(2 * done_[k] + 1) * length_[best] <
-                               static_cast<long long>(2 * done_[best] + 1) * length_[k]) {
-          best = k;
-        }
-      }
-      ++done_[best];
-      moves_[step] = static_cast<int>(2 * best) + (sign_[best] > 0 ? 0 : 1);
-      int* row = stairs_.data() + (step + 1) * dof;
-      std::copy_n(row - dof, dof, row);
-      lattice_.applyAction(row, moves_[step]);
-    }
   }
 
   LatticeProblem& problem_;
@@ -204,7 +286,8 @@ class Shortcutter {
   const int none_;
   const PathShortcutOptions& options_;
   PathShortcutStats& stats_;
-  std::vector<int> length_, done_, sign_, moves_, stairs_, best_moves_, best_stairs_;
+  Staircase stairs_;
+  std::vector<int> config_, moves_, configs_, best_moves_, best_configs_;
 };
 
 }  // namespace
