@@ -61,8 +61,9 @@ class Staircase {
   int length(std::size_t k) const { return length_[k]; }
   int action(std::size_t k) const { return action_[k]; }
 
-  /// The configuration after t moves, into `out`, without walking the t moves: the counts
-  /// of the t earliest moves, from the proportional guess corrected move by move.
+  /// The configuration after t moves (0 < t < moves), into `out`, without walking the t
+  /// moves: the counts of the t earliest moves, from the proportional guess corrected move
+  /// by move (the guess is off by at most about (dof + 1) / 2 moves a joint).
   void at(std::size_t t, int* out) {
     const std::size_t dof = lattice_.dof();
     std::size_t sum = 0;
