@@ -18,12 +18,6 @@ using test::ToyArm;
 using test::verifiedCost;
 using test::worldOf;
 
-std::vector<JointRange> ranges(int n) {
-  std::vector<JointRange> r{{"j1", true, 0, 0}};
-  for (int i = 1; i < n; ++i) r.push_back({"j" + std::to_string(i + 1), false, -M_PI, M_PI});
-  return r;
-}
-
 struct Case {
   int links;
   int units;
@@ -40,7 +34,7 @@ TEST_P(MatchesBruteForce, OnRandomToyWorlds) {
   const Case c = GetParam();
   std::mt19937 rng(1000 * c.links + c.units + (c.xy ? 7 : 0));
   const CostModel cost = c.smoothness < 0 ? CostModel::unit() : CostModel::smooth(c.smoothness);
-  const Lattice lattice(c.units, ranges(c.links));
+  const Lattice lattice(c.units, test::toyJointRanges(c.links));
   int solved = 0, unsolved = 0;
   for (int trial = 0; trial < c.trials; ++trial) {
     ToyArm arm(std::vector<double>(c.links, 2.0 / c.links),
@@ -106,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(Lattice, MatchesBruteForce,
 // The heuristics are consistent on every edge of a whole lattice: h(s) <= c(s, s') + h(s').
 TEST(LatticeProblem, HeuristicsAreConsistentEverywhere) {
   std::mt19937 rng(5);
-  const Lattice lattice(32, ranges(2));
+  const Lattice lattice(32, test::toyJointRanges(2));
   ToyArm arm({1.0, 1.0}, ToyArm::randomDiscs(rng, 4, 2.0, 0.1, 0.3));
   for (bool xy : {false, true}) {
     Goal goal = xy ? Goal{EndEffectorGoal{1.2, -0.7, 0.05}} : Goal{ConfigurationGoal{{5, -9}}};
@@ -138,7 +132,7 @@ TEST(LatticeProblem, HeuristicsAreConsistentEverywhere) {
 // The xy heuristic's step bound really bounds the tip's motion: no unit move anywhere
 // moves the tip farther than maxEndEffectorStep.
 TEST(LatticeProblem, EndEffectorStepBoundHolds) {
-  const Lattice lattice(32, ranges(3));
+  const Lattice lattice(32, test::toyJointRanges(3));
   ToyArm arm({0.5, 0.8, 0.7}, {});
   const double bound = maxEndEffectorStep(arm.reachFromJoint(), lattice.delta());
   EXPECT_NEAR(bound, 2 * 2.0 * std::sin(M_PI / 32), 1e-12);
@@ -176,7 +170,7 @@ class CountingArm : public ToyArm {
 
 TEST(LatticePlanner, LazyEvaluatesNoMoreEdgesThanEager) {
   std::mt19937 rng(11);
-  const Lattice lattice(64, ranges(2));
+  const Lattice lattice(64, test::toyJointRanges(2));
   for (int trial = 0; trial < 10; ++trial) {
     ToyArm arm({1.0, 1.0}, ToyArm::randomDiscs(rng, 6, 2.2, 0.1, 0.4));
     LatticeTask task{randomFree(rng, lattice, arm),
@@ -196,7 +190,7 @@ TEST(LatticePlanner, LazyEvaluatesNoMoreEdgesThanEager) {
 }
 
 TEST(LatticePlanner, ReportsInvalidStartAndGoal) {
-  const Lattice lattice(64, ranges(2));
+  const Lattice lattice(64, test::toyJointRanges(2));
   ToyArm arm({1.0, 1.0}, {{1.5, 0.0, 0.2}});  // the straight arm at q = 0 hits the disc
   const ArmReach reach{arm.reachFromJoint(), {0, 0}};
   LatticePlannerOptions options;
@@ -223,7 +217,7 @@ TEST(LatticePlanner, ReportsInvalidStartAndGoal) {
 }
 
 TEST(LatticePlanner, LimitsEndTheSearchWithTheirStatus) {
-  const Lattice lattice(64, ranges(2));
+  const Lattice lattice(64, test::toyJointRanges(2));
   ToyArm arm({1.0, 1.0}, {{0.0, 1.5, 0.3}, {0.0, -1.5, 0.3}});
   const ArmReach reach{arm.reachFromJoint(), {0, 0}};
   const LatticeTask task{{0, 0}, ConfigurationGoal{{-32, 10}}};
@@ -245,7 +239,7 @@ TEST(LatticePlanner, NoConfigurationIsCheckedTwice) {
   // Each edge is checked at most once and vertices are shared between the edges that meet
   // there, even when the smooth cost gives each configuration several search states.
   for (bool lazy : {false, true}) {
-    const Lattice lattice(32, ranges(2));
+    const Lattice lattice(32, test::toyJointRanges(2));
     CountingArm arm({1.0, 1.0}, {{0.0, 1.5, 0.3}, {-1.2, -0.5, 0.3}});
     const ArmReach reach{arm.reachFromJoint(), {0, 0}};
     LatticePlannerOptions options;
@@ -258,6 +252,67 @@ TEST(LatticePlanner, NoConfigurationIsCheckedTwice) {
     EXPECT_GT(plan.search.stats.collision_checks, 100u);
     EXPECT_EQ(arm.repeats, 0);
   }
+}
+
+// Weighted A*'s paths are shortcut (by default) and no others, through the search's own
+// cache: nothing the search checked is checked again.
+TEST(LatticePlanner, ShortcutsWeightedAStarPathsOnly) {
+  std::mt19937 rng(17);
+  const Lattice lattice(64, test::toyJointRanges(2));
+  int shortened = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    const auto discs = ToyArm::randomDiscs(rng, 10, 2.2, 0.1, 0.4);
+    ToyArm probe({1.0, 1.0}, discs);
+    const LatticeTask task{randomFree(rng, lattice, probe),
+                           ConfigurationGoal{randomFree(rng, lattice, probe)}};
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    for (const double weight : {1.0, 3.0}) {
+      for (const bool shortcut : {false, true}) {
+        CountingArm arm({1.0, 1.0}, discs);
+        const ArmReach reach{arm.reachFromJoint(), {0, 0}};
+        LatticePlannerOptions options;
+        options.problem.checks_per_step = 4;
+        options.search.weight = weight;
+        options.shortcut = shortcut;
+        const LatticePlan plan = planOnLattice(lattice, arm, reach, task, options);
+        if (plan.search.status != SearchStatus::kSolved) continue;
+        EXPECT_EQ(arm.repeats, 0);
+        EXPECT_EQ(plan.path.size(), plan.search.path.size());
+        for (std::size_t k = 0; k < plan.path.size(); ++k) {
+          EXPECT_EQ(plan.path[k], lattice.decode(plan.search.path[k])) << k;
+        }
+        EXPECT_EQ(plan.search.cost, static_cast<double>(plan.path.size() - 1));
+        if (!shortcut || weight == 1.0) {
+          EXPECT_FALSE(plan.shortcut.has_value());
+          EXPECT_EQ(arm.collisionChecks(), plan.search.stats.collision_checks);
+          continue;
+        }
+        ASSERT_TRUE(plan.shortcut.has_value());
+        EXPECT_EQ(plan.search.cost, plan.shortcut->cost_after);
+        EXPECT_EQ(arm.collisionChecks(),
+                  plan.search.stats.collision_checks + plan.shortcut->collision_checks);
+        if (plan.shortcut->cost_after < plan.shortcut->cost_before) ++shortened;
+      }
+    }
+  }
+  EXPECT_GT(shortened, 0);
+}
+
+// Bad shortcut limits are misuse, refused before anything is searched.
+TEST(LatticePlanner, RejectsBadShortcutLimitsBeforeSearching) {
+  const Lattice lattice(32, test::toyJointRanges(2));
+  ToyArm arm({1.0, 1.0}, {});
+  const ArmReach reach{arm.reachFromJoint(), {0, 0}};
+  LatticePlannerOptions options;
+  options.shortcut_limits.max_window = 1;
+  EXPECT_THROW(planOnLattice(lattice, arm, reach, {{0, 0}, ConfigurationGoal{{2, 0}}}, options),
+               std::invalid_argument);
+  options = {};
+  options.shortcut_limits.max_passes = 0;
+  options.shortcut = false;  // refused even when it would not run
+  EXPECT_THROW(planOnLattice(lattice, arm, reach, {{0, 0}, ConfigurationGoal{{2, 0}}}, options),
+               std::invalid_argument);
+  EXPECT_EQ(arm.collisionChecks(), 0u);
 }
 
 }  // namespace

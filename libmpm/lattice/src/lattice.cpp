@@ -91,6 +91,25 @@ bool Lattice::contains(const LatticeConfig& config) const {
   return true;
 }
 
+int Lattice::actionBetween(const int* from, const int* to) const {
+  int action = -1;
+  for (std::size_t i = 0; i < dof(); ++i) {
+    const int d = to[i] - from[i];
+    if (d == 0) continue;
+    if (action >= 0) return -1;  // a second joint moves
+    // +1, or a wrap from the top of the range to its bottom; -1, or the other wrap.
+    const bool wrap = joints_[i].wraps;
+    if (d == 1 || (wrap && d == min_[i] - max_[i])) {
+      action = static_cast<int>(2 * i);
+    } else if (d == -1 || (wrap && d == max_[i] - min_[i])) {
+      action = static_cast<int>(2 * i + 1);
+    } else {
+      return -1;
+    }
+  }
+  return action;
+}
+
 int Lattice::nearestIndex(std::size_t i, double radians, double* snap) const {
   const JointRange& j = joints_[i];
   if (!std::isfinite(radians)) {

@@ -61,9 +61,7 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
 }
 
 StateKey LatticeProblem::startKey(const LatticeConfig& config) const {
-  // Without a cost that needs it, no key carries an action (0 in its place), so that keys
-  // stay below lattice_.keyBound(false) and the search can index them directly.
-  return lattice_.encode(config, keep_action_ ? lattice_.noAction() : 0);
+  return stateKey(config.data(), lattice_.noAction());
 }
 
 std::uint32_t LatticeProblem::vertex(const int* config) {
@@ -154,7 +152,7 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
     const int saved = config[i];
     expanded_successor_[a] = kNoKey;
     if (lattice_.applyAction(config, a)) {
-      expanded_successor_[a] = lattice_.encode(config, keep_action_ ? a : 0);
+      expanded_successor_[a] = stateKey(config, a);
       out.push_back({expanded_successor_[a], options_.cost.cost(a, prev, none)});
       config[i] = saved;
     }
@@ -171,6 +169,8 @@ bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
   }
   lattice_.decode(from, scratch_.data());
   lattice_.decode(to, scratch2_.data());
+  // `to` is a successor: one joint moved by one (Lattice::actionBetween would also check
+  // that, at a cost this hot path need not pay).
   for (std::size_t i = 0; i < lattice_.dof(); ++i) {
     const int d = scratch2_[i] - scratch_[i];
     if (d == 0) continue;

@@ -61,6 +61,9 @@ class Lattice {
     config[i] = v;
     return true;
   }
+  /// The action that moves `from` to `to` (configurations of the lattice), or -1 if they
+  /// are not one unit move apart.
+  int actionBetween(const int* from, const int* to) const;
 
   /// Index of joint i nearest to `radians`; wrapping joints are normalised. `snap` receives
   /// |radians - value| (short way round on wrapping joints). Throws if not finite or

@@ -56,6 +56,13 @@ class LatticeProblem : public SearchProblem {
 
   /// The key of a configuration reached by no move (the start).
   StateKey startKey(const LatticeConfig& config) const;
+  /// The search state of `config` reached by `action` (the lattice's noAction() for the
+  /// start): the key keeps the action only when the cost model needs it, and carries 0 in
+  /// its place otherwise, so that keys stay below lattice_.keyBound(false) and the search
+  /// can index them directly.
+  StateKey stateKey(const int* config, int action) const {
+    return lattice_.encode(config, keep_action_ ? action : 0);
+  }
   /// Whether a configuration is collision-free (cached).
   bool isFree(const int* config);
   bool isFree(const LatticeConfig& config) { return isFree(config.data()); }
@@ -69,7 +76,10 @@ class LatticeProblem : public SearchProblem {
   /// The xy goal's goal-set distance, if the heuristic uses one.
   const GoalSetDistance* goalSetDistance() const { return goal_set_ ? &*goal_set_ : nullptr; }
   /// Whether edge (`config`, `action`) is collision-free, checked once and cached.
+  /// `config` must be known free (isFree): the result is recorded for the reverse move too.
   bool isMoveFree(const int* config, int action);
+  /// Configurations the checker has checked so far (for all users of the problem).
+  std::uint64_t collisionChecks() const { return checker_.collisionChecks(); }
 
  private:
   enum : std::uint8_t { kUnknown = 0, kFree = 1, kColliding = 2 };
