@@ -253,12 +253,15 @@ def run(cmd, ok=(0,)):
 
 
 def planner_args(planner, weight):
-    """`mpm plan`'s planner options for A*/WA* (lazy False) or Lazy A*/WA* (lazy True)."""
+    """`mpm plan`'s planner options for A*/WA* (lazy False) or Lazy A*/WA* (lazy True).
+    WA* paths as the search found them (--no-shortcut): the paper's experiments measure the
+    search, and mpm plan would otherwise shortcut them (docs/PERFORMANCE.md)."""
     if planner == "lazy-astar":
-        return ["--planner", "lazy-astar"] + (["--weight", repr(weight)] if weight != 1 else [])
+        return ["--planner", "lazy-astar"] + (
+            ["--weight", repr(weight), "--no-shortcut"] if weight != 1 else [])
     if weight == 1:
         return ["--planner", "astar"]
-    return ["--planner", "wastar", "--weight", repr(weight)]
+    return ["--planner", "wastar", "--weight", repr(weight), "--no-shortcut"]
 
 
 def plan(ctx, tasks, task, planner="astar", weight=1.0, checks=8, time_limit=60.0,
