@@ -33,6 +33,8 @@ run: build
 test: build
 	ctest --preset release
 
+# Every test but the experiment scripts' quick runs and the package test (Python and CMake
+# harnesses around code the other tests already run under the sanitizers): CI time.
 test-asan: build-asan
 	ctest --preset asan
 
