@@ -2,12 +2,17 @@ add_executable(mujoco_tests
   checker_pool_test.cpp
   collision_checker_test.cpp
   geometric_truth_test.cpp
+  geometry_3d_test.cpp
   planar_arm_checker_test.cpp
   plan_replay_test.cpp
   prefix_collision_test.cpp
+  primitive_contacts_test.cpp
   planning_test.cpp
   scene_test.cpp)
-target_include_directories(mujoco_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# The support helpers, and the MuJoCo layer's internal headers (geometry_3d.h,
+# primitive_contacts.h), whose tests are white-box.
+target_include_directories(mujoco_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
+  ${PROJECT_SOURCE_DIR}/libmpm/mujoco/src)
 # The paper's task files live in the shared folder beside the checkout, when it is there.
 target_compile_definitions(mujoco_tests PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}"
   MPM_PAPER_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/paper-data")

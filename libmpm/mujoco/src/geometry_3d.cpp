@@ -1,6 +1,5 @@
 #include "geometry_3d.h"
 
-#include <limits>
 #include <utility>
 
 namespace mpm::mujoco::geometry {
@@ -114,9 +113,9 @@ double cornerDistance2(const Rectangle& a, const Rectangle& b) {
 
 }  // namespace
 
-double rectangleDistance(const Rectangle& a, const Rectangle& b) {
+double rectangleDistance(const Rectangle& a, const Rectangle& b, double enough) {
   const double sat = std::max(separation(a, b), separation(b, a));
-  if (sat <= 0.0) return sat;
+  if (sat <= 0.0 || sat >= enough) return sat;
   return std::sqrt(std::min(cornerDistance2(a, b), cornerDistance2(b, a)));
 }
 

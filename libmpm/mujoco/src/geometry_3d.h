@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mpm::mujoco::geometry {
 
@@ -113,7 +114,9 @@ struct Rectangle {
 /// polygons are apart iff some edge normal separates them, and when they overlap the
 /// shortest parting translation is along an edge normal, so the four edge normals decide
 /// the sign and the depth; the distance of apart rectangles is that of a corner of one
-/// to the other.
-double rectangleDistance(const Rectangle& a, const Rectangle& b);
+/// to the other. The gap along a separating normal is a lower bound of that distance: if
+/// it is at least `enough`, it is returned instead (the corners cost twice the normals).
+double rectangleDistance(const Rectangle& a, const Rectangle& b,
+                         double enough = std::numeric_limits<double>::infinity());
 
 }  // namespace mpm::mujoco::geometry

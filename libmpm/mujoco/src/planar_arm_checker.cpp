@@ -732,11 +732,13 @@ contact::Verdict PlanarArmChecker::Model::test(const Pose& pose, const Pair& pai
                                  pair.tol);
       break;
     case Kind::kCylinderCylinder:
-      v = contact::cylinderCylinder(ca, pose.axis[pair.a], a.size[1], a.size[0], cb,
-                                    pose.axis[pair.b], b.size[1], b.size[0], pair.tol);
+      v = contact::cylinderCylinder(
+          contact::cylinderShadow(ca, pose.axis[pair.a], a.size[1], a.size[0]),
+          contact::cylinderShadow(cb, pose.axis[pair.b], b.size[1], b.size[0]), pair.tol);
       break;
     case Kind::kCylinderBox:
-      v = contact::cylinderBox(ca, pose.axis[pair.a], a.size[1], a.size[0], b.shadow, pair.tol);
+      v = contact::cylinderBox(contact::cylinderShadow(ca, pose.axis[pair.a], a.size[1], a.size[0]),
+                               b.shadow, pair.tol);
       break;
   }
   // A contact MuJoCo's filter might have dropped.

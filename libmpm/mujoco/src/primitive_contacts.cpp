@@ -398,17 +398,16 @@ geometry::Rectangle cylinderShadow(Vec3 c, Vec3 axis, double half, double r) {
   return {c.x, c.y, axis.x / length, axis.y / length, half, r};
 }
 
-Verdict cylinderBox(Vec3 c1, Vec3 axis1, double half1, double r1, const geometry::Rectangle& shadow,
+Verdict cylinderBox(const geometry::Rectangle& cylinder, const geometry::Rectangle& box,
                     const Tolerance& tol) {
-  return fromGap(geometry::rectangleDistance(cylinderShadow(c1, axis1, half1, r1), shadow), tol);
+  return fromGap(geometry::rectangleDistance(cylinder, box, sureGap(tol)), tol);
 }
 
-Verdict cylinderCylinder(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 c2, Vec3 axis2,
-                         double half2, double r2, const Tolerance& tol) {
-  const double d = geometry::rectangleDistance(cylinderShadow(c1, axis1, half1, r1),
-                                               cylinderShadow(c2, axis2, half2, r2));
+Verdict cylinderCylinder(const geometry::Rectangle& a, const geometry::Rectangle& b,
+                         const Tolerance& tol) {
+  const double d = geometry::rectangleDistance(a, b, sureGap(tol));
   if (d > tol.band) return Verdict::kSeparate;
-  const double deep = tol.band + tol.band * tol.band * (1.0 / r1 + 1.0 / r2) / 4.0;
+  const double deep = tol.band + tol.band * tol.band * (1.0 / a.hv + 1.0 / b.hv) / 4.0;
   if (d < -deep) return Verdict::kTouch;
   return Verdict::kUnsure;  // also NaN
 }

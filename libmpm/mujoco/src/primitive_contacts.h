@@ -52,6 +52,12 @@ inline Verdict fromGap(double gap, const Tolerance& tol) {
   return Verdict::kUnsure;  // also NaN
 }
 
+/// A distance beyond which every test here answers kSeparate: the band plus far more than
+/// the rounding of the distances they compute (~1e-15 of the scale). So a cheaper lower
+/// bound on the distance that clears it (a separating axis, boxes around the geoms)
+/// decides a pair as the whole test would.
+inline double sureGap(const Tolerance& tol) { return tol.band + 1e-12 * tol.scale; }
+
 /// Both verdicts if they agree, else unsure.
 inline Verdict agree(Verdict a, Verdict b) { return a == b ? a : Verdict::kUnsure; }
 
@@ -85,8 +91,9 @@ Verdict planeCylinder(Vec3 p, Vec3 normal, Vec3 c, Vec3 axis, double half, doubl
 /// the box iff it is in the box's vertical prism), at the same distance (moving a closest
 /// point of the cylinder to the other's height stays in the box). A translation that
 /// parts them is no shorter than the outlines' depth or the spans' excess, so a depth past
-/// the band in 2D is one in 3D. `shadow` is the box's outline.
-Verdict cylinderBox(Vec3 c1, Vec3 axis1, double half1, double r1, const geometry::Rectangle& shadow,
+/// the band in 2D is one in 3D. The outlines are the cylinder's (cylinderShadow()) and the
+/// box's.
+Verdict cylinderBox(const geometry::Rectangle& cylinder, const geometry::Rectangle& box,
                     const Tolerance& tol);
 /// mjc_Convex for two cylinders whose axes are horizontal at the same height: the solids
 /// meet iff their sections by that plane (rectangles) do. A point of both lies at no
@@ -94,9 +101,10 @@ Verdict cylinderBox(Vec3 c1, Vec3 axis1, double half1, double r1, const geometry
 /// it projects along each axis), so the sections share it; the sections' distance is the
 /// solids' for the same reason. A depth of d in the plane is at least d - d^2 (1/r1 +
 /// 1/r2) / 4 in space: the sections at half a vertical shift tau narrow by at most
-/// tau^2 / r, so the band is required a little deeper.
-Verdict cylinderCylinder(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 c2, Vec3 axis2,
-                         double half2, double r2, const Tolerance& tol);
+/// tau^2 / r, so the band is required a little deeper. The sections are the cylinders'
+/// outlines (cylinderShadow(): their half widths are the radii).
+Verdict cylinderCylinder(const geometry::Rectangle& a, const geometry::Rectangle& b,
+                         const Tolerance& tol);
 
 /// The outline from above of a cylinder with a horizontal axis.
 geometry::Rectangle cylinderShadow(Vec3 c, Vec3 axis, double half, double r);
