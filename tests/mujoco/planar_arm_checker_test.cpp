@@ -176,6 +176,61 @@ TEST_P(ShippedScenes, SameAnswersAsMujoco) {
                  std::to_string(random.checked + lattice.checked + boundary.checked));
 }
 
+// Along walks like the planner's (unit moves at 256 units, each sampled at 8 points, the
+// joint values computed from integers as the lattice does, so that they repeat bit for bit
+// and poses are kept; from random lattice points), with prefix checks in between (which
+// move the first links and leave the later ones behind): the same answers as MuJoCo, full
+// and prefix.
+TEST_P(ShippedScenes, SameAnswersAlongLatticeWalks) {
+  const auto scene = shippedScene(GetParam().robot, GetParam().map);
+  PlanarArmChecker native(scene);
+  CollisionChecker mujoco(scene);
+  std::mt19937 rng(std::hash<std::string>{}(GetParam().map + GetParam().robot) & 0xffffff);
+  const std::size_t n = scene->dof();
+  const double sample = 2 * M_PI / (256 * 8);
+  std::vector<long> index(n, 0);  // in samples
+  std::vector<double> q(n, 0.0);
+  Tally walk;
+  long prefix_checked = 0, prefix_colliding = 0, prefix_mismatches = 0;
+  for (int move = 0; move < scaled(1000); ++move) {
+    if (move % 100 == 0) {  // from a random lattice point, to meet some contacts
+      const auto start = randomConfiguration(rng, *scene);
+      for (std::size_t j = 0; j < n; ++j) {
+        index[j] = 8 * std::lround(start[j] / (8 * sample));
+        q[j] = index[j] * sample;
+      }
+    }
+    const std::size_t j = std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+    const ArmJoint& joint = scene->joints()[j];
+    long sign = rng() % 2 ? 1 : -1;
+    const double next = (index[j] + 8 * sign) * sample;
+    if (!joint.wraps && (next < joint.lower || next > joint.upper)) sign = -sign;
+    for (int t = 0; t < 8; ++t) {
+      index[j] += sign;
+      q[j] = index[j] * sample;
+      // A prefix check first, now and then: the links it moves are where the next check
+      // finds them, the later ones are not.
+      if (n > 1 && rng() % 4 == 0) {
+        const std::size_t k = std::uniform_int_distribution<std::size_t>(1, n - 1)(rng);
+        const bool expected = mujoco.isPrefixColliding(q.data(), k);
+        ++prefix_checked;
+        prefix_colliding += expected;
+        if (native.isPrefixColliding(q.data(), k) != expected && prefix_mismatches++ == 0) {
+          ADD_FAILURE() << "prefix of " << k << " joints: MuJoCo " << expected << " at move "
+                        << move;
+        }
+      }
+      compareAt(native, mujoco, q, walk);
+    }
+  }
+  expectEqual(walk, "lattice walk");
+  EXPECT_EQ(prefix_mismatches, 0) << "of " << prefix_checked;
+  if (GetParam().map != "empty") {
+    EXPECT_GT(walk.colliding, 0);
+  }
+  RecordProperty("prefix_colliding", std::to_string(prefix_colliding));
+}
+
 TEST_P(ShippedScenes, SameEndEffectorAsMujoco) {
   const auto scene = shippedScene(GetParam().robot, GetParam().map);
   PlanarArmChecker native(scene);

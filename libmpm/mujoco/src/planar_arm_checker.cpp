@@ -34,7 +34,18 @@ constexpr double kPlanarTolerance = 1e-12;
 constexpr double kBand = 1e-11;
 constexpr double kSortedBand = 1e-6;
 
+// The size of the direct-mapped cache of sines and cosines (shared by all bodies), as a
+// power of two: a lattice of 256 units with 8 checks a step has 2048 values per joint.
+constexpr int kTrigBits = 12;
+constexpr std::uint64_t kHashMultiplier = 0x9E3779B97F4A7C15ull;  // 2^64 / golden ratio
+
 Vec3 vec(const double* p) { return {p[0], p[1], p[2]}; }
+
+std::uint64_t bitsOf(double x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return bits;
+}
 
 // Rotation about z by the angle with cosine c and sine s.
 Vec3 rotate(double c, double s, Vec3 v) { return {c * v.x - s * v.y, s * v.x + c * v.y, v.z}; }
@@ -130,8 +141,15 @@ struct PlanarArmChecker::Model {
     Vec3 offset;   // fixed parent: origin in world before the joints; else body_pos
     double angle;  // fixed parent: world angle before the joints; else angle of body_quat
     int joint_begin, joint_end;
-    bool offset_joints;      // some joint's anchor is not the body origin
-    std::vector<int> geoms;  // indices into geoms of the pairs' geoms on this body
+    std::uint32_t chain = 0;  // bit j: joint j moves it
+    bool offset_joints;       // some joint's anchor is not the body origin
+    std::vector<int> geoms;   // indices into geoms of the pairs' geoms on this body
+    std::size_t place_begin = 0, place_end = 0;  // their placements
+  };
+  // What placing a moving geom needs, compact: its pose in its body's frame.
+  struct Placement {
+    int geom;
+    Vec3 local_pos, local_axis;
   };
   enum class Kind : std::uint8_t {  // cheapest test first
     kSphereSphere,
@@ -156,9 +174,8 @@ struct PlanarArmChecker::Model {
     double mat[9];
     double size[3];
     double rbound;
-    geometry::Rectangle shadow;  // fixed boxes rotated about z: the outline from above
-    std::uint32_t joints = 0;    // bit j: joint j moves it
-    int root_joint = -1;         // the first joint on its chain (its axis never moves)
+    std::uint32_t joints = 0;  // bit j: joint j moves it
+    int root_joint = -1;       // the first joint on its chain (its axis never moves)
   };
   struct Pair {
     int a = -1, b = -1;  // MuJoCo's order: type(a) <= type(b)
@@ -178,6 +195,7 @@ struct PlanarArmChecker::Model {
 
   std::vector<Joint> joints;
   std::vector<Body> bodies;
+  std::vector<Placement> placements;
   std::vector<int> body_index;  // MuJoCo body id -> index into bodies, or -1
   std::vector<Geom> geoms;
   std::vector<Pair> pairs;
@@ -190,10 +208,13 @@ struct PlanarArmChecker::Model {
   // scene does not fit.
   bool build(const Scene& scene, mjData* d, std::string* why);
   // MuJoCo's answer for one pair at a pose, as far as rounding lets us tell.
-  contact::Verdict test(const Pose& pose, const Pair& pair) const;
+  contact::Verdict test(Pose& pose, const Pair& pair) const;
+  // The outline from above of geom g (a cylinder with a horizontal axis, or a box rotated
+  // about z) at the pose: computed when first asked for, as few pairs need it.
+  const geometry::Rectangle& outline(Pose& pose, int g) const;
   // The distance between the pair's geometries (negative in penetration, only as a sign),
   // exact up to rounding; or any lower bound on it that is >= `enough`, if one is cheaper.
-  double distance(const Pose& pose, const Pair& pair,
+  double distance(Pose& pose, const Pair& pair,
                   double enough = std::numeric_limits<double>::infinity()) const;
 
  private:
@@ -207,11 +228,38 @@ struct PlanarArmChecker::Model {
 // All the per-query state: poses of the moving bodies and geoms (the samples of a lattice
 // move turn one joint: the bodies before it keep their poses, and their sines and cosines).
 struct PlanarArmChecker::Pose {
-  std::vector<Vec3> origin;
-  std::vector<double> angle, cos, sin;
-  std::vector<Vec3> center, axis;  // per geom; fixed geoms keep their values
-  std::size_t last_touch = 0;      // the pair that touched in the last colliding query
-  std::vector<double> last_q;      // jointClearance() memo
+  struct Frame {
+    Vec3 origin;
+    double angle = 0.0, cos = 1.0, sin = 0.0;
+    bool moved = false;   // by the last computeFrames()
+    bool stale = true;    // not computed yet
+    bool placed = false;  // its geoms since it moved
+  };
+  std::vector<Frame> frames;    // per body
+  std::vector<double> joint_q;  // per arm joint, the value the frames were computed from
+  // Per geom (fixed ones keep theirs): its centre and z axis; and its outline from above,
+  // if asked for since it moved.
+  struct Placed {
+    Vec3 center, axis;
+    bool outline_stale = true;
+    geometry::Rectangle outline;
+  };
+  std::vector<Placed> geoms;
+  // std::cos and std::sin of angles seen before, direct-mapped by the angle's bits: lattice
+  // queries come back to the same angles, bit for bit.
+  struct Trig {
+    std::uint64_t bits;
+    double cos, sin;
+  };
+  std::vector<Trig> trig;
+  const Trig& trigOf(double radians) {
+    const std::uint64_t bits = bitsOf(radians);
+    Trig& t = trig[(bits * kHashMultiplier) >> (64 - kTrigBits)];
+    if (t.bits != bits) t = {bits, std::cos(radians), std::sin(radians)};
+    return t;
+  }
+  std::size_t last_touch = 0;  // the pair that touched in the last colliding query
+  std::vector<double> last_q;  // jointClearance() memo
   double last_horizon = -1.0;
   std::vector<double> last_radians;
   // jointClearance(): per pair, the squared distance between the geoms' centres beyond
@@ -294,6 +342,10 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
       joints.push_back({j, pos, axis[2] > 0 ? 1.0 : -1.0, m->qpos0[m->jnt_qposadr[j]]});
     }
     body.joint_end = static_cast<int>(joints.size());
+    body.chain = body.parent >= 0 ? bodies[body.parent].chain : 0;
+    for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+      body.chain |= std::uint32_t{1} << j;
+    }
     body_index[b] = static_cast<int>(bodies.size());
     bodies.push_back(body);
   }
@@ -376,7 +428,6 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     geom.rbound = m->geom_rbound[g];
     geom.pos = vec(d->geom_xpos + 3 * g);
     std::copy(d->geom_xmat + 9 * g, d->geom_xmat + 9 * g + 9, geom.mat);
-    geom.shadow = {geom.pos.x, geom.pos.y, geom.mat[0], geom.mat[3], geom.size[0], geom.size[1]};
     double local[9];
     mju_quat2Mat(local, m->geom_quat + 4 * g);
     geom.local_pos = vec(m->geom_pos + 3 * g);
@@ -544,6 +595,14 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
   // Any contact decides a query: the cheap tests first (the Kind order), box tests last.
   std::stable_sort(pairs.begin(), pairs.end(),
                    [](const Pair& x, const Pair& y) { return x.kind < y.kind; });
+  for (Body& body : bodies) {
+    body.place_begin = placements.size();
+    for (int g : body.geoms) {
+      const Geom& geom = geoms[g];
+      placements.push_back({g, geom.local_pos, geom.local_axis});
+    }
+    body.place_end = placements.size();
+  }
 
   return true;
 }
@@ -563,17 +622,16 @@ PlanarArmChecker::PlanarArmChecker(std::shared_ptr<const Scene> scene) : scene_(
   }
   pose_ = std::make_unique<Pose>();
   const std::size_t nb = model->bodies.size(), ng = model->geoms.size();
-  pose_->origin.resize(nb);
-  pose_->angle.assign(nb, std::numeric_limits<double>::quiet_NaN());
-  pose_->cos.resize(nb);
-  pose_->sin.resize(nb);
-  pose_->center.resize(ng);
-  pose_->axis.resize(ng);
+  pose_->frames.resize(nb);
+  pose_->geoms.resize(ng);
   for (std::size_t g = 0; g < ng; ++g) {
     const Model::Geom& geom = model->geoms[g];
-    pose_->center[g] = geom.pos;
-    pose_->axis[g] = {geom.mat[2], geom.mat[5], geom.mat[8]};
+    Pose::Placed& placed = pose_->geoms[g];
+    placed.center = geom.pos;
+    placed.axis = {geom.mat[2], geom.mat[5], geom.mat[8]};
   }
+  pose_->trig.assign(std::size_t{1} << kTrigBits, {bitsOf(0.0), std::cos(0.0), std::sin(0.0)});
+  pose_->joint_q.resize(dof());
   pose_->last_radians.resize(dof());
   model_ = std::move(model);
   calibrate(data.get());
@@ -604,8 +662,8 @@ void PlanarArmChecker::calibrate(mjData* data) {
     for (std::size_t g = 0; g < model_->geoms.size(); ++g) {
       const int id = model_->geoms[g].id;
       const double* mat = data->geom_xmat + 9 * id;
-      const Vec3 center = pose_->center[g] - vec(data->geom_xpos + 3 * id);
-      const Vec3 axis = pose_->axis[g] - Vec3{mat[2], mat[5], mat[8]};
+      const Vec3 center = pose_->geoms[g].center - vec(data->geom_xpos + 3 * id);
+      const Vec3 axis = pose_->geoms[g].axis - Vec3{mat[2], mat[5], mat[8]};
       for (int c = 0; c < 3; ++c) {
         error = std::max({error, std::abs(center[c]), model_->tol.scale * std::abs(axis[c])});
       }
@@ -623,19 +681,37 @@ double PlanarArmChecker::band() const { return model_->tol.band; }
 std::size_t PlanarArmChecker::pairCount() const { return model_->pairs.size(); }
 double PlanarArmChecker::sweepBound(std::size_t joint) const { return model_->sweep.at(joint); }
 
-void PlanarArmChecker::computePoses(const double* q) {
+void PlanarArmChecker::computeFrames(const double* q) {
   const Model& m = *model_;
   Pose& p = *pose_;
+  Pose::Frame* frames = p.frames.data();
+  double* joint_q = p.joint_q.data();
+  std::uint32_t changed = 0;  // the joints whose values differ from joint_q
+  for (std::size_t j = 0, n = p.joint_q.size(); j < n; ++j) {
+    const std::uint32_t bit = std::uint32_t{1} << j;
+    if (bitsOf(q[j]) != bitsOf(joint_q[j])) {
+      joint_q[j] = q[j];
+      changed |= bit;
+    }
+  }
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     const Model::Body& body = m.bodies[i];
+    Pose::Frame& frame = frames[i];
+    // A body whose chain of joints keeps its values, and whose parent is where it was,
+    // keeps its pose.
+    const bool moved =
+        frame.stale || (body.chain & changed) || (body.parent >= 0 && frames[body.parent].moved);
+    frame.moved = moved;
+    if (!moved) continue;
     Vec3 origin;
     double angle;
     if (body.parent < 0) {
       origin = body.offset;
       angle = body.angle;
     } else {
-      origin = p.origin[body.parent] + rotate(p.cos[body.parent], p.sin[body.parent], body.offset);
-      angle = p.angle[body.parent] + body.angle;
+      const Pose::Frame& parent = frames[body.parent];
+      origin = parent.origin + rotate(parent.cos, parent.sin, body.offset);
+      angle = parent.angle + body.angle;
     }
     if (!body.offset_joints) {
       for (int j = body.joint_begin; j < body.joint_end; ++j) {
@@ -646,34 +722,67 @@ void PlanarArmChecker::computePoses(const double* q) {
       // MuJoCo turns the body about each joint's anchor in turn.
       for (int j = body.joint_begin; j < body.joint_end; ++j) {
         const Model::Joint& joint = m.joints[j];
-        const Vec3 anchor = origin + rotate(std::cos(angle), std::sin(angle), joint.pos);
+        const Pose::Trig& before = p.trigOf(angle);
+        const Vec3 anchor = origin + rotate(before.cos, before.sin, joint.pos);
         angle += joint.sign * (q[joint.q] - joint.q0);
-        origin = anchor - rotate(std::cos(angle), std::sin(angle), joint.pos);
+        const Pose::Trig& after = p.trigOf(angle);
+        origin = anchor - rotate(after.cos, after.sin, joint.pos);
       }
     }
-    const Vec3 old = p.origin[i];
-    const bool turned = angle != p.angle[i];  // true for the first query: NaN
-    if (!turned && origin.x == old.x && origin.y == old.y && origin.z == old.z) continue;
-    p.origin[i] = origin;
-    if (turned) {
-      p.angle[i] = angle;
-      p.cos[i] = std::cos(angle);
-      p.sin[i] = std::sin(angle);
-    }
-    const double c = p.cos[i], sn = p.sin[i];
-    for (int g : body.geoms) {
-      const Model::Geom& geom = m.geoms[g];
-      p.center[g] = origin + rotate(c, sn, geom.local_pos);
-      p.axis[g] = rotate(c, sn, geom.local_axis);
-    }
+    const Pose::Trig& t = p.trigOf(angle);
+    frame.origin = origin;
+    frame.angle = angle;
+    frame.cos = t.cos;
+    frame.sin = t.sin;
+    frame.stale = false;
+    frame.placed = false;
   }
 }
 
-contact::Verdict PlanarArmChecker::Model::test(const Pose& pose, const Pair& pair) const {
+void PlanarArmChecker::place(std::size_t body) {
+  const Model& m = *model_;
+  Pose& p = *pose_;
+  Pose::Frame& frame = p.frames[body];
+  if (frame.placed) return;
+  const double c = frame.cos, sn = frame.sin;
+  const Model::Body& b = m.bodies[body];
+  for (std::size_t k = b.place_begin; k < b.place_end; ++k) {
+    const Model::Placement& place = m.placements[k];
+    const Vec3 center = frame.origin + rotate(c, sn, place.local_pos);
+    const Vec3 axis = rotate(c, sn, place.local_axis);
+    Pose::Placed& placed = p.geoms[place.geom];
+    placed.center = center;
+    placed.axis = axis;
+    placed.outline_stale = true;
+  }
+  frame.placed = true;
+}
+
+void PlanarArmChecker::computePoses(const double* q) {
+  computeFrames(q);
+  for (std::size_t i = 0; i < model_->bodies.size(); ++i) place(i);
+}
+
+const geometry::Rectangle& PlanarArmChecker::Model::outline(Pose& pose, int g) const {
+  Pose::Placed& placed = pose.geoms[g];
+  if (placed.outline_stale) {
+    const Geom& geom = geoms[g];
+    const Vec3 c = placed.center;
+    placed.outline =
+        geom.type == mjGEOM_CYLINDER
+            ? contact::cylinderShadow(c, placed.axis, geom.size[1], geom.size[0])
+            : geometry::Rectangle{c.x, c.y, geom.mat[0], geom.mat[3], geom.size[0], geom.size[1]};
+    placed.outline_stale = false;
+  }
+  return placed.outline;
+}
+
+contact::Verdict PlanarArmChecker::Model::test(Pose& pose, const Pair& pair) const {
   using contact::Verdict;
   const Geom& a = geoms[pair.a];
   const Geom& b = geoms[pair.b];
-  const Vec3 ca = pose.center[pair.a], cb = pose.center[pair.b];
+  const Vec3 ca = pose.geoms[pair.a].center, cb = pose.geoms[pair.b].center;
+  const Vec3 &xa = pose.geoms[pair.a].axis, &xb = pose.geoms[pair.b].axis;
   // mj_collideGeoms' filters before the pair function: bounding spheres, and the distance
   // of the other geom's centre above a plane.
   bool filter_edge = false;
@@ -683,7 +792,7 @@ contact::Verdict PlanarArmChecker::Model::test(const Pose& pose, const Pair& pai
     filter_edge = d2 >= pair.filter_in2;
   }
   if (pair.plane_filter) {
-    const double height = dot(cb - ca, pose.axis[pair.a]);
+    const double height = dot(cb - ca, xa);
     if (height > b.rbound + pair.tol.band) return Verdict::kSeparate;
     filter_edge = filter_edge || height >= b.rbound - pair.tol.band;
   }
@@ -692,7 +801,7 @@ contact::Verdict PlanarArmChecker::Model::test(const Pose& pose, const Pair& pai
   // capsule's axis by its radius has none.
   if (pair.kind == Kind::kCapsuleBox || pair.kind == Kind::kCapsuleCapsule) {
     const double reach = a.size[0] + b.rbound + pair.tol.band;
-    if (geometry::pointSegmentDistance2(cb, ca, a.size[1] * pose.axis[pair.a]) > reach * reach) {
+    if (geometry::pointSegmentDistance2(cb, ca, a.size[1] * xa) > reach * reach) {
       return Verdict::kSeparate;
     }
   }
@@ -702,62 +811,54 @@ contact::Verdict PlanarArmChecker::Model::test(const Pose& pose, const Pair& pai
       v = contact::sphereSphere(ca, a.size[0], cb, b.size[0], pair.tol);
       break;
     case Kind::kSphereCapsule:
-      v = contact::sphereCapsule(ca, a.size[0], cb, pose.axis[pair.b], b.size[1], b.size[0],
-                                 pair.tol);
+      v = contact::sphereCapsule(ca, a.size[0], cb, xb, b.size[1], b.size[0], pair.tol);
       break;
     case Kind::kCapsuleCapsule:
-      v = contact::capsuleCapsule(ca, pose.axis[pair.a], a.size[1], a.size[0], cb,
-                                  pose.axis[pair.b], b.size[1], b.size[0], pair.tol);
+      v = contact::capsuleCapsule(ca, xa, a.size[1], a.size[0], cb, xb, b.size[1], b.size[0],
+                                  pair.tol);
       break;
     case Kind::kSphereBox:
       v = contact::sphereBox(ca, a.size[0], cb, b.mat, vec(b.size), pair.tol);
       break;
     case Kind::kCapsuleBox:
-      v = contact::capsuleBox(ca, pose.axis[pair.a], a.size[1], a.size[0], cb, b.mat, vec(b.size),
-                              pair.tol);
+      v = contact::capsuleBox(ca, xa, a.size[1], a.size[0], cb, b.mat, vec(b.size), pair.tol);
       break;
     case Kind::kPlaneSphere:
-      v = contact::planeSphere(ca, pose.axis[pair.a], cb, b.size[0], pair.tol);
+      v = contact::planeSphere(ca, xa, cb, b.size[0], pair.tol);
       break;
     case Kind::kPlaneCapsule:
-      v = contact::planeCapsule(ca, pose.axis[pair.a], cb, pose.axis[pair.b], b.size[1], b.size[0],
-                                pair.tol);
+      v = contact::planeCapsule(ca, xa, cb, xb, b.size[1], b.size[0], pair.tol);
       break;
     case Kind::kSphereCylinder:
-      v = contact::sphereCylinder(ca, a.size[0], cb, pose.axis[pair.b], b.size[1], b.size[0],
-                                  pair.tol);
+      v = contact::sphereCylinder(ca, a.size[0], cb, xb, b.size[1], b.size[0], pair.tol);
       break;
     case Kind::kPlaneCylinder:
-      v = contact::planeCylinder(ca, pose.axis[pair.a], cb, pose.axis[pair.b], b.size[1], b.size[0],
-                                 pair.tol);
+      v = contact::planeCylinder(ca, xa, cb, xb, b.size[1], b.size[0], pair.tol);
       break;
     case Kind::kCylinderCylinder:
-      v = contact::cylinderCylinder(
-          contact::cylinderShadow(ca, pose.axis[pair.a], a.size[1], a.size[0]),
-          contact::cylinderShadow(cb, pose.axis[pair.b], b.size[1], b.size[0]), pair.tol);
+      v = contact::cylinderCylinder(outline(pose, pair.a), outline(pose, pair.b), pair.tol);
       break;
     case Kind::kCylinderBox:
-      v = contact::cylinderBox(contact::cylinderShadow(ca, pose.axis[pair.a], a.size[1], a.size[0]),
-                               b.shadow, pair.tol);
+      v = contact::cylinderBox(outline(pose, pair.a), outline(pose, pair.b), pair.tol);
       break;
   }
   // A contact MuJoCo's filter might have dropped.
   return filter_edge && v == Verdict::kTouch ? Verdict::kUnsure : v;
 }
 
-double PlanarArmChecker::Model::distance(const Pose& pose, const Pair& pair, double enough) const {
+double PlanarArmChecker::Model::distance(Pose& pose, const Pair& pair, double enough) const {
   const Geom& a = geoms[pair.a];
   const Geom& b = geoms[pair.b];
-  const Vec3 ca = pose.center[pair.a], cb = pose.center[pair.b];
+  const Vec3 ca = pose.geoms[pair.a].center, cb = pose.geoms[pair.b].center;
+  const Vec3 &xa = pose.geoms[pair.a].axis, &xb = pose.geoms[pair.b].axis;
   switch (pair.kind) {
     case Kind::kSphereSphere:
       return norm(ca - cb) - a.size[0] - b.size[0];
     case Kind::kSphereCapsule:
-      return std::sqrt(geometry::pointSegmentDistance2(ca, cb, b.size[1] * pose.axis[pair.b])) -
-             a.size[0] - b.size[0];
+      return std::sqrt(geometry::pointSegmentDistance2(ca, cb, b.size[1] * xb)) - a.size[0] -
+             b.size[0];
     case Kind::kCapsuleCapsule:
-      return std::sqrt(geometry::segmentSegmentDistance2(ca, a.size[1] * pose.axis[pair.a], cb,
-                                                         b.size[1] * pose.axis[pair.b])) -
+      return std::sqrt(geometry::segmentSegmentDistance2(ca, a.size[1] * xa, cb, b.size[1] * xb)) -
              a.size[0] - b.size[0];
     case Kind::kSphereBox: {
       const Vec3 p = geometry::toFrame(b.mat, ca - cb);
@@ -765,7 +866,7 @@ double PlanarArmChecker::Model::distance(const Pose& pose, const Pair& pair, dou
     }
     case Kind::kCapsuleBox: {
       const Vec3 p = geometry::toFrame(b.mat, ca - cb);
-      const Vec3 h = a.size[1] * geometry::toFrame(b.mat, pose.axis[pair.a]);
+      const Vec3 h = a.size[1] * geometry::toFrame(b.mat, xa);
       const Vec3 size = vec(b.size);
       const double gap = std::sqrt(geometry::segmentBoxGap2(p, h, size)) - a.size[0];
       if (gap >= enough) return gap;
@@ -773,26 +874,20 @@ double PlanarArmChecker::Model::distance(const Pose& pose, const Pair& pair, dou
       return std::sqrt(geometry::segmentBoxDistance2(p, h, size)) - a.size[0];
     }
     case Kind::kPlaneSphere:
-      return dot(cb - ca, pose.axis[pair.a]) - b.size[0];
+      return dot(cb - ca, xa) - b.size[0];
     case Kind::kPlaneCapsule: {
-      const Vec3 h = b.size[1] * pose.axis[pair.b];
-      const Vec3 n = pose.axis[pair.a];
+      const Vec3 h = b.size[1] * xb;
+      const Vec3 n = xa;
       return std::min(dot(cb + h - ca, n), dot(cb - h - ca, n)) - b.size[0];
     }
     // The cylinder pairs' distances are exact (see primitive_contacts.h for the 2D ones).
     case Kind::kSphereCylinder:
-      return geometry::pointCylinderDistance(ca, cb, pose.axis[pair.b], b.size[1], b.size[0]) -
-             a.size[0];
+      return geometry::pointCylinderDistance(ca, cb, xb, b.size[1], b.size[0]) - a.size[0];
     case Kind::kPlaneCylinder:
-      return geometry::planeCylinderDistance(ca, pose.axis[pair.a], cb, pose.axis[pair.b],
-                                             b.size[1], b.size[0]);
+      return geometry::planeCylinderDistance(ca, xa, cb, xb, b.size[1], b.size[0]);
     case Kind::kCylinderCylinder:
-      return geometry::rectangleDistance(
-          contact::cylinderShadow(ca, pose.axis[pair.a], a.size[1], a.size[0]),
-          contact::cylinderShadow(cb, pose.axis[pair.b], b.size[1], b.size[0]));
     case Kind::kCylinderBox:
-      return geometry::rectangleDistance(
-          contact::cylinderShadow(ca, pose.axis[pair.a], a.size[1], a.size[0]), b.shadow);
+      return geometry::rectangleDistance(outline(pose, pair.a), outline(pose, pair.b));
   }
   return -kInfinity;
 }
@@ -801,13 +896,16 @@ PlanarArmChecker::Verdict PlanarArmChecker::classifyPosed() {
   // Consecutive queries are mostly near each other: the pair that touched last is the
   // likeliest to touch again, and so are the pairs after it (those of the same moving geom).
   const std::vector<Model::Pair>& pairs = model_->pairs;
-  const std::vector<Vec3>& center = pose_->center;
+  const std::vector<Pose::Placed>& placed = pose_->geoms;
   const std::size_t n = pairs.size();
   bool unsure = false;
   for (std::size_t i = 0, k = pose_->last_touch; i < n; ++i, k = k + 1 == n ? 0 : k + 1) {
     const Model::Pair& pair = pairs[k];
     // MuJoCo's bounding-sphere filter, inline: it rejects most pairs.
-    if (pair.sphere_filter && norm2(center[pair.a] - center[pair.b]) > pair.filter_out2) continue;
+    if (pair.sphere_filter &&
+        norm2(placed[pair.a].center - placed[pair.b].center) > pair.filter_out2) {
+      continue;
+    }
     const contact::Verdict v = model_->test(*pose_, pair);
     if (v == contact::Verdict::kTouch) {
       pose_->last_touch = k;
@@ -823,20 +921,17 @@ PlanarArmChecker::Verdict PlanarArmChecker::classify(const double* q) {
   return classifyPosed();
 }
 
-bool PlanarArmChecker::isColliding(const double* q) {
-  ++collision_checks_;
-  computePoses(q);
-  switch (classifyPosed()) {
-    case Verdict::kFree:
-      return false;
-    case Verdict::kColliding:
-      return true;
-    case Verdict::kUncertain:
-      break;
-  }
+CollisionChecker& PlanarArmChecker::fallback() {
   ++fallbacks_;
   if (!fallback_) fallback_ = std::make_unique<CollisionChecker>(scene_);
-  return fallback_->isColliding(q);
+  return *fallback_;
+}
+
+bool PlanarArmChecker::isColliding(const double* q) {
+  ++collision_checks_;
+  const Verdict v = classify(q);
+  if (v != Verdict::kUncertain) return v == Verdict::kColliding;
+  return fallback().isColliding(q);
 }
 
 bool PlanarArmChecker::isPrefixColliding(const double* q, std::size_t joints) {
@@ -855,15 +950,14 @@ bool PlanarArmChecker::isPrefixColliding(const double* q, std::size_t joints) {
   if (!unsure) return false;
   // As isColliding: MuJoCo's answer where rounding could tip it, so both checkers give
   // the same heuristic and hence the same plans.
-  ++fallbacks_;
-  if (!fallback_) fallback_ = std::make_unique<CollisionChecker>(scene_);
-  return fallback_->isPrefixColliding(prefix_q_.data(), joints);
+  return fallback().isPrefixColliding(prefix_q_.data(), joints);
 }
 
 std::array<double, 3> PlanarArmChecker::endEffector(const double* q) {
-  computePoses(q);
+  computeFrames(q);
   const int b = model_->site_body;
-  const Vec3 p = pose_->origin[b] + rotate(pose_->cos[b], pose_->sin[b], model_->site_pos);
+  const Pose::Frame& frame = pose_->frames[b];
+  const Vec3 p = frame.origin + rotate(frame.cos, frame.sin, model_->site_pos);
   return {p.x, p.y, p.z};
 }
 
@@ -914,7 +1008,7 @@ void PlanarArmChecker::jointClearance(const double* q, double horizon, double* r
     const Model::Pair& p = pairs[k];
     // A pair this far apart (by its bounding spheres) lets every joint turn past the
     // horizon: how much farther does not matter.
-    if (norm2(pose.center[p.a] - pose.center[p.b]) >= pose.far2[k]) {
+    if (norm2(pose.geoms[p.a].center - pose.geoms[p.b].center) >= pose.far2[k]) {
       capped |= p.joints;
       continue;
     }

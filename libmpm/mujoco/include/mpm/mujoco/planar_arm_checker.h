@@ -7,7 +7,9 @@
 // query then runs planar forward kinematics (every hinge turns about world z) and, for each
 // pair, MuJoCo's bounding-sphere filter and the contact condition of MuJoCo's own pair
 // function (see primitive_contacts.h), MuJoCo's answer even where it differs from the
-// geometry (mjc_CapsuleBox misses some capsules that pass through a box). Where rounding
+// geometry (mjc_CapsuleBox misses some capsules that pass through a box). Consecutive
+// lattice queries repeat joint values bit for bit, so a query recomputes only the bodies
+// whose joints changed (with the sines and cosines of angles seen before). Where rounding
 // could tip MuJoCo's answer (a pair within a small band of touching, a threshold MuJoCo
 // decides on), it asks MuJoCo through an owned CollisionChecker instead, so isColliding()
 // equals CollisionChecker::isColliding() on every configuration;
@@ -96,8 +98,12 @@ class PlanarArmChecker : public ArmChecker {
   struct Model;
   struct Pose;
   void calibrate(mjData* data);
+  // The frames of the moving bodies at q; a body's geoms placed in its frame; both.
+  void computeFrames(const double* q);
+  void place(std::size_t body);
   void computePoses(const double* q);
   Verdict classifyPosed();
+  CollisionChecker& fallback();  // counts the call, makes the checker when first needed
 
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<Model> model_;
