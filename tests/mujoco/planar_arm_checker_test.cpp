@@ -70,11 +70,14 @@ struct Tally {
   std::string first_mismatch;
 };
 
-// The native checker's verdict and answer at q against MuJoCo's.
+// The native checker's verdict and answer at q against MuJoCo's; and the verdict against
+// the one of every pair's own test (no pair skipped by the boxes, none answered from the
+// memo), which must be the same, kUncertain included.
 void compareAt(PlanarArmChecker& native, CollisionChecker& mujoco, const std::vector<double>& q,
                Tally& tally) {
   const bool expected = mujoco.isColliding(q.data());
   const Verdict verdict = native.classify(q.data());
+  const Verdict unscreened = native.classifyUnscreened(q.data());
   // isColliding() is classify() where that is certain (and asks MuJoCo where not).
   const bool answer = verdict == Verdict::kUncertain ? native.isColliding(q.data())
                                                      : verdict == Verdict::kColliding;
@@ -83,12 +86,13 @@ void compareAt(PlanarArmChecker& native, CollisionChecker& mujoco, const std::ve
   tally.uncertain += verdict == Verdict::kUncertain;
   const bool verdict_wrong =
       verdict != Verdict::kUncertain && (verdict == Verdict::kColliding) != expected;
-  if (answer != expected || verdict_wrong) {
+  if (answer != expected || verdict_wrong || verdict != unscreened) {
     if (tally.mismatches++ == 0) {
       std::ostringstream out;
       out.precision(17);
       out << "MuJoCo " << expected << ", native " << answer << " (verdict "
-          << static_cast<int>(verdict) << ") at q =";
+          << static_cast<int>(verdict) << ", every pair's " << static_cast<int>(unscreened)
+          << ") at q =";
       for (double v : q) out << " " << v;
       tally.first_mismatch = out.str();
     }
@@ -178,9 +182,9 @@ TEST_P(ShippedScenes, SameAnswersAsMujoco) {
 
 // Along walks like the planner's (unit moves at 256 units, each sampled at 8 points, the
 // joint values computed from integers as the lattice does, so that they repeat bit for bit
-// and poses are kept; from random lattice points), with prefix checks in between (which
+// and the memo answers; from random lattice points), with prefix checks in between (which
 // move the first links and leave the later ones behind): the same answers as MuJoCo, full
-// and prefix.
+// and prefix, and the same verdicts as every pair's own test.
 TEST_P(ShippedScenes, SameAnswersAlongLatticeWalks) {
   const auto scene = shippedScene(GetParam().robot, GetParam().map);
   PlanarArmChecker native(scene);
@@ -634,6 +638,35 @@ TEST_F(PlanarArmCheckerTest, IgnoresGeomsThatCannotCollide) {
               "<worldbody>");
   std::string why;
   EXPECT_TRUE(PlanarArmChecker::supports(*inline_(xml), &why)) << why;
+}
+
+// A <pair> of two geoms that never move: a group of pairs that no joint moves, its answer
+// MuJoCo's at every configuration (colliding everywhere when they touch).
+TEST_F(PlanarArmCheckerTest, DecidesPairsOfFixedGeoms) {
+  for (const double apart : {0.3, 0.5}) {
+    std::string xml = test::planarArm(2, 1.0,
+                                      test::sphere("left", -0.2, 1.5, 0.2) +
+                                          test::sphere("right", -0.2 + apart, 1.5, 0.2) +
+                                          test::box("crate", 1.5, -0.5, 0.2, 0.2),
+                                      "cylinder");
+    xml.replace(xml.find("</mujoco>"), 9,
+                "<contact><pair geom1=\"left\" geom2=\"right\"/></contact></mujoco>");
+    const auto scene = inline_(xml);
+    std::string why;
+    ASSERT_TRUE(PlanarArmChecker::supports(*scene, &why)) << why;
+    PlanarArmChecker native(scene);
+    CollisionChecker mujoco(scene);
+    std::mt19937 rng(11);
+    for (int i = 0; i < 200; ++i) {
+      const auto q = randomConfiguration(rng, *scene, i % 2 == 1);
+      const bool expected = mujoco.isColliding(q.data());
+      if (apart < 0.4) {
+        EXPECT_TRUE(expected);  // the balls overlap
+      }
+      EXPECT_EQ(native.isColliding(q.data()), expected);
+      EXPECT_EQ(native.classify(q.data()), native.classifyUnscreened(q.data()));
+    }
+  }
 }
 
 // A capsule that passes through a box with both ends outside it: MuJoCo 2.2.2's

@@ -101,6 +101,35 @@ inline double planeCylinderDistance(Vec3 p, Vec3 normal, Vec3 c, Vec3 axis, doub
          radius * std::sqrt(std::max(1.0 - along * along, 0.0));
 }
 
+/// A box in the xy plane, [x0, x1] x [y0, y1] (infinite for geoms without bounds).
+struct PlanarBounds {
+  double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
+};
+
+/// The xy box of the points within `radius` of the segment c + t half axis, t in [-1, 1]
+/// (`axis` a unit vector; half 0 for a ball): the box of a sphere or capsule, and one that
+/// holds a cylinder (its end discs reach at most its radius from the axis).
+inline PlanarBounds segmentBounds(Vec3 c, Vec3 axis, double half, double radius) {
+  const double ex = std::abs(axis.x) * half + radius, ey = std::abs(axis.y) * half + radius;
+  return {c.x - ex, c.x + ex, c.y - ey, c.y + ey};
+}
+
+/// The xy box of the box centred at c with frame `mat` and half extents `size`.
+inline PlanarBounds boxBounds(Vec3 c, const double* mat, Vec3 size) {
+  const double ex =
+      std::abs(mat[0]) * size.x + std::abs(mat[1]) * size.y + std::abs(mat[2]) * size.z;
+  const double ey =
+      std::abs(mat[3]) * size.x + std::abs(mat[4]) * size.y + std::abs(mat[5]) * size.z;
+  return {c.x - ex, c.x + ex, c.y - ey, c.y + ey};
+}
+
+/// Whether the two boxes are more than `gap` apart along x or along y, so that any solids
+/// inside them are too (the distance of two sets is at least their gap along any axis).
+/// NaN bounds part nothing (its comparisons are false).
+inline bool apart(const PlanarBounds& a, const PlanarBounds& b, double gap) {
+  return a.x0 - b.x1 > gap || b.x0 - a.x1 > gap || a.y0 - b.y1 > gap || b.y0 - a.y1 > gap;
+}
+
 /// A rectangle in the xy plane: centre, unit direction u of its first side (v = u turned by
 /// 90 degrees), half extents along u and v.
 struct Rectangle {

@@ -34,9 +34,13 @@ constexpr double kPlanarTolerance = 1e-12;
 constexpr double kBand = 1e-11;
 constexpr double kSortedBand = 1e-6;
 
-// The size of the direct-mapped cache of sines and cosines (shared by all bodies), as a
-// power of two: a lattice of 256 units with 8 checks a step has 2048 values per joint.
+// Sizes of the direct-mapped caches, as powers of two: the sines and cosines (shared by
+// all bodies), and a group's memo by how many joints key it: a lattice of 256 units with 8
+// checks a step has 2048 values per joint, and a search visits a small part of the
+// combinations of more (measured on the paper's 4-link tasks: 2^16 entries for three
+// joints hit half the time, 2^12 a third). 2 MiB at most, for three joints or more.
 constexpr int kTrigBits = 12;
+int memoBits(std::size_t joints) { return joints <= 1 ? 12 : joints == 2 ? 15 : 16; }
 constexpr std::uint64_t kHashMultiplier = 0x9E3779B97F4A7C15ull;  // 2^64 / golden ratio
 
 Vec3 vec(const double* p) { return {p[0], p[1], p[2]}; }
@@ -45,6 +49,24 @@ std::uint64_t bitsOf(double x) {
   std::uint64_t bits;
   std::memcpy(&bits, &x, sizeof bits);
   return bits;
+}
+
+// The first of the boxes [k, end), sorted by their left sides, that `box` meets (end if
+// none): apart(box, boxes[k], 0), with a stop where the rest start right of it.
+std::size_t firstMeeting(const geometry::PlanarBounds& box, const geometry::PlanarBounds* boxes,
+                         std::size_t k, std::size_t end) {
+  for (; k < end; ++k) {
+    const geometry::PlanarBounds& b = boxes[k];
+    if (b.x0 > box.x1) return end;
+    if (!(box.x0 > b.x1 || box.y0 > b.y1 || b.y0 > box.y1)) return k;
+  }
+  return end;
+}
+
+int bitCount(std::uint32_t x) {
+  int n = 0;
+  for (; x; x &= x - 1) ++n;
+  return n;
 }
 
 // Rotation about z by the angle with cosine c and sine s.
@@ -146,10 +168,13 @@ struct PlanarArmChecker::Model {
     std::vector<int> geoms;   // indices into geoms of the pairs' geoms on this body
     std::size_t place_begin = 0, place_end = 0;  // their placements
   };
-  // What placing a moving geom needs, compact: its pose in its body's frame.
+  // What placing a moving geom needs, compact: its pose in its body's frame, and the axis
+  // segment within whose radius it lies (a sphere, capsule or cylinder), for its box
+  // (geometry::segmentBounds()).
   struct Placement {
     int geom;
     Vec3 local_pos, local_axis;
+    double half, radius;
   };
   enum class Kind : std::uint8_t {  // cheapest test first
     kSphereSphere,
@@ -182,6 +207,7 @@ struct PlanarArmChecker::Model {
     Kind kind = Kind::kSphereSphere;
     bool sorted = false;         // MuJoCo pairs it in its single-precision broadphase only
     Tolerance tol;               // its band
+    double sure_gap = 0.0;       // contact::sureGap(tol)
     bool sphere_filter = false;  // MuJoCo's bounding-sphere filter applies
     bool plane_filter = false;   // ... its plane filter
     double rbound_sum = 0.0;     // of the two geoms
@@ -192,6 +218,22 @@ struct PlanarArmChecker::Model {
     double min_inv_reach = 0.0;     // min over those joints of inv_reach
     double max_reach = 0.0;         // 1 / min_inv_reach
   };
+  // Pairs [begin, end) of one moving geom (a's if both move; or b, if neither moves) with
+  // fixed geoms, or with moving ones.
+  struct Run {
+    int moving = -1;
+    bool fixed = true;  // the other geoms are fixed
+    std::size_t begin = 0, end = 0;
+  };
+  // Pairs whose answers depend on the same joints (those that move either geom). Unless
+  // those are all the arm's joints, the group's verdict is memoised by their values, since
+  // lattice queries in a row mostly keep the first joints' values.
+  struct Group {
+    std::uint32_t joints = 0;
+    std::vector<int> key;  // indices into the configuration of those joints
+    std::vector<Run> runs;
+    bool memo = false;
+  };
 
   std::vector<Joint> joints;
   std::vector<Body> bodies;
@@ -199,6 +241,9 @@ struct PlanarArmChecker::Model {
   std::vector<int> body_index;  // MuJoCo body id -> index into bodies, or -1
   std::vector<Geom> geoms;
   std::vector<Pair> pairs;
+  // Per pair with a fixed geom: that geom's box grown by the pair's sure gap.
+  std::vector<geometry::PlanarBounds> grown;
+  std::vector<Group> groups;  // fewest joints first
   std::vector<double> sweep;  // per joint
   int site_body = -1;
   Vec3 site_pos;
@@ -209,6 +254,8 @@ struct PlanarArmChecker::Model {
   bool build(const Scene& scene, mjData* d, std::string* why);
   // MuJoCo's answer for one pair at a pose, as far as rounding lets us tell.
   contact::Verdict test(Pose& pose, const Pair& pair) const;
+  // An xy box holding the geom with centre c and z axis `axis`.
+  static geometry::PlanarBounds boundsAt(const Geom& g, Vec3 c, Vec3 axis);
   // The outline from above of geom g (a cylinder with a horizontal axis, or a box rotated
   // about z) at the pose: computed when first asked for, as few pairs need it.
   const geometry::Rectangle& outline(Pose& pose, int g) const;
@@ -232,15 +279,16 @@ struct PlanarArmChecker::Pose {
     Vec3 origin;
     double angle = 0.0, cos = 1.0, sin = 0.0;
     bool moved = false;   // by the last computeFrames()
-    bool stale = true;    // not computed yet
+    bool stale = true;    // not computed from the values in joint_q: skipped since
     bool placed = false;  // its geoms since it moved
   };
   std::vector<Frame> frames;    // per body
   std::vector<double> joint_q;  // per arm joint, the value the frames were computed from
-  // Per geom (fixed ones keep theirs): its centre and z axis; and its outline from above,
-  // if asked for since it moved.
+  // Per geom (fixed ones keep theirs): its centre, z axis and a box around it; and its
+  // outline from above, if asked for since it moved.
   struct Placed {
     Vec3 center, axis;
+    geometry::PlanarBounds bounds;
     bool outline_stale = true;
     geometry::Rectangle outline;
   };
@@ -258,7 +306,14 @@ struct PlanarArmChecker::Pose {
     if (t.bits != bits) t = {bits, std::cos(radians), std::sin(radians)};
     return t;
   }
-  std::size_t last_touch = 0;  // the pair that touched in the last colliding query
+  // Per group, its memo: direct-mapped entries of a verdict (kNoVerdict if none) and the
+  // key it is for (the bits of the group's joint values), one after the other.
+  static constexpr std::uint64_t kNoVerdict = ~std::uint64_t{0};
+  struct Memo {
+    std::vector<std::uint64_t> entries;
+    int shift = 64;  // 64 - log2 of the entries
+  };
+  std::vector<Memo> memo;
   std::vector<double> last_q;  // jointClearance() memo
   double last_horizon = -1.0;
   std::vector<double> last_radians;
@@ -562,6 +617,7 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
                              "solver (libccd) there");
       }
     }
+    p.sure_gap = contact::sureGap(p.tol);
     p.sphere_filter = a.rbound > 0 && b.rbound > 0;
     p.plane_filter = a.type == mjGEOM_PLANE && b.rbound > 0;
     const double sum = a.rbound + b.rbound;
@@ -592,14 +648,53 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     kept.push_back(std::move(p));
   }
   pairs = std::move(kept);
-  // Any contact decides a query: the cheap tests first (the Kind order), box tests last.
-  std::stable_sort(pairs.begin(), pairs.end(),
-                   [](const Pair& x, const Pair& y) { return x.kind < y.kind; });
+  // The groups, fewest joints first (the likeliest to be memoised), and their runs: the
+  // fixed geoms' boxes by their left sides, so that a scan can stop (firstMeeting()), the
+  // others in the Kind order (the cheap tests first).
+  auto used = [&](const Pair& p) { return geoms[p.a].joints | geoms[p.b].joints; };
+  auto moving = [&](const Pair& p) { return geoms[p.a].body >= 0 ? p.a : p.b; };
+  auto fixedOther = [&](const Pair& p) { return geoms[p.a].body < 0 || geoms[p.b].body < 0; };
+  auto grownBox = [&](const Pair& p) {
+    const Geom& other = geoms[p.a == moving(p) ? p.b : p.a];
+    const geometry::PlanarBounds b =
+        boundsAt(other, other.pos, {other.mat[2], other.mat[5], other.mat[8]});
+    return geometry::PlanarBounds{b.x0 - p.sure_gap, b.x1 + p.sure_gap, b.y0 - p.sure_gap,
+                                  b.y1 + p.sure_gap};
+  };
+  std::stable_sort(pairs.begin(), pairs.end(), [&](const Pair& x, const Pair& y) {
+    const std::uint32_t jx = used(x), jy = used(y);
+    if (jx != jy) return bitCount(jx) != bitCount(jy) ? bitCount(jx) < bitCount(jy) : jx < jy;
+    if (fixedOther(x) != fixedOther(y)) return fixedOther(x);
+    if (moving(x) != moving(y)) return moving(x) < moving(y);
+    if (fixedOther(x)) return grownBox(x).x0 < grownBox(y).x0;
+    return x.kind < y.kind;
+  });
+  const std::uint32_t all = dof == 32 ? ~0u : (std::uint32_t{1} << dof) - 1;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Pair& p = pairs[k];
+    const std::uint32_t joints_used = used(p);
+    if (groups.empty() || groups.back().joints != joints_used) {
+      Group group;
+      group.joints = joints_used;
+      group.memo = joints_used != all;
+      for (int j = 0; j < 32; ++j) {
+        if (joints_used & (std::uint32_t{1} << j)) group.key.push_back(j);
+      }
+      groups.push_back(std::move(group));
+    }
+    std::vector<Run>& runs = groups.back().runs;
+    if (runs.empty() || runs.back().moving != moving(p) || runs.back().fixed != fixedOther(p)) {
+      runs.push_back({moving(p), fixedOther(p), k, k});
+    }
+    runs.back().end = k + 1;
+    grown.push_back(fixedOther(p) ? grownBox(p) : geometry::PlanarBounds{});
+  }
   for (Body& body : bodies) {
     body.place_begin = placements.size();
     for (int g : body.geoms) {
       const Geom& geom = geoms[g];
-      placements.push_back({g, geom.local_pos, geom.local_axis});
+      const double half = geom.type == mjGEOM_SPHERE ? 0.0 : geom.size[1];
+      placements.push_back({g, geom.local_pos, geom.local_axis, half, geom.size[0]});
     }
     body.place_end = placements.size();
   }
@@ -629,8 +724,18 @@ PlanarArmChecker::PlanarArmChecker(std::shared_ptr<const Scene> scene) : scene_(
     Pose::Placed& placed = pose_->geoms[g];
     placed.center = geom.pos;
     placed.axis = {geom.mat[2], geom.mat[5], geom.mat[8]};
+    placed.bounds = Model::boundsAt(geom, placed.center, placed.axis);
   }
   pose_->trig.assign(std::size_t{1} << kTrigBits, {bitsOf(0.0), std::cos(0.0), std::sin(0.0)});
+  for (const Model::Group& group : model->groups) {
+    Pose::Memo memo;
+    if (group.memo) {
+      const int bits = memoBits(group.key.size());
+      memo.shift = 64 - bits;
+      memo.entries.assign((std::size_t{1} << bits) * (group.key.size() + 1), Pose::kNoVerdict);
+    }
+    pose_->memo.push_back(std::move(memo));
+  }
   pose_->joint_q.resize(dof());
   pose_->last_radians.resize(dof());
   model_ = std::move(model);
@@ -681,7 +786,21 @@ double PlanarArmChecker::band() const { return model_->tol.band; }
 std::size_t PlanarArmChecker::pairCount() const { return model_->pairs.size(); }
 double PlanarArmChecker::sweepBound(std::size_t joint) const { return model_->sweep.at(joint); }
 
-void PlanarArmChecker::computeFrames(const double* q) {
+geometry::PlanarBounds PlanarArmChecker::Model::boundsAt(const Geom& g, Vec3 c, Vec3 axis) {
+  switch (g.type) {
+    case mjGEOM_SPHERE:
+      return geometry::segmentBounds(c, axis, 0.0, g.size[0]);
+    case mjGEOM_CAPSULE:
+    case mjGEOM_CYLINDER:
+      return geometry::segmentBounds(c, axis, g.size[1], g.size[0]);
+    case mjGEOM_BOX:
+      return geometry::boxBounds(c, g.mat, vec(g.size));
+    default:  // planes
+      return {-kInfinity, kInfinity, -kInfinity, kInfinity};
+  }
+}
+
+void PlanarArmChecker::computeFrames(const double* q, std::uint32_t skipped) {
   const Model& m = *model_;
   Pose& p = *pose_;
   Pose::Frame* frames = p.frames.data();
@@ -689,7 +808,7 @@ void PlanarArmChecker::computeFrames(const double* q) {
   std::uint32_t changed = 0;  // the joints whose values differ from joint_q
   for (std::size_t j = 0, n = p.joint_q.size(); j < n; ++j) {
     const std::uint32_t bit = std::uint32_t{1} << j;
-    if (bitsOf(q[j]) != bitsOf(joint_q[j])) {
+    if (!(skipped & bit) && bitsOf(q[j]) != bitsOf(joint_q[j])) {
       joint_q[j] = q[j];
       changed |= bit;
     }
@@ -697,6 +816,10 @@ void PlanarArmChecker::computeFrames(const double* q) {
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     const Model::Body& body = m.bodies[i];
     Pose::Frame& frame = frames[i];
+    if (body.chain & skipped) {
+      frame.stale = true;  // its parent may move meanwhile
+      continue;
+    }
     // A body whose chain of joints keeps its values, and whose parent is where it was,
     // keeps its pose.
     const bool moved =
@@ -753,13 +876,14 @@ void PlanarArmChecker::place(std::size_t body) {
     Pose::Placed& placed = p.geoms[place.geom];
     placed.center = center;
     placed.axis = axis;
+    placed.bounds = geometry::segmentBounds(center, axis, place.half, place.radius);
     placed.outline_stale = true;
   }
   frame.placed = true;
 }
 
 void PlanarArmChecker::computePoses(const double* q) {
-  computeFrames(q);
+  computeFrames(q, 0);
   for (std::size_t i = 0; i < model_->bodies.size(); ++i) place(i);
 }
 
@@ -892,33 +1016,88 @@ double PlanarArmChecker::Model::distance(Pose& pose, const Pair& pair, double en
   return -kInfinity;
 }
 
-PlanarArmChecker::Verdict PlanarArmChecker::classifyPosed() {
-  // Consecutive queries are mostly near each other: the pair that touched last is the
-  // likeliest to touch again, and so are the pairs after it (those of the same moving geom).
-  const std::vector<Model::Pair>& pairs = model_->pairs;
-  const std::vector<Pose::Placed>& placed = pose_->geoms;
-  const std::size_t n = pairs.size();
+PlanarArmChecker::Verdict PlanarArmChecker::classifyGroup(std::size_t g) {
+  const Model& m = *model_;
+  Pose& p = *pose_;
+  auto placeGeom = [&](int geom) {  // fixed geoms keep their places
+    if (m.geoms[geom].body >= 0) place(static_cast<std::size_t>(m.geoms[geom].body));
+  };
   bool unsure = false;
-  for (std::size_t i = 0, k = pose_->last_touch; i < n; ++i, k = k + 1 == n ? 0 : k + 1) {
-    const Model::Pair& pair = pairs[k];
-    // MuJoCo's bounding-sphere filter, inline: it rejects most pairs.
-    if (pair.sphere_filter &&
-        norm2(placed[pair.a].center - placed[pair.b].center) > pair.filter_out2) {
-      continue;
+  for (const Model::Run& run : m.groups[g].runs) {
+    // Boxes around the geoms, apart by more than the pair's sure gap: it answers kSeparate,
+    // whatever MuJoCo's bounding spheres say. Cheaper than those, and tighter for long links.
+    placeGeom(run.moving);
+    const geometry::PlanarBounds box = p.geoms[run.moving].bounds;
+    const geometry::PlanarBounds* grown = m.grown.data();
+    for (std::size_t k = run.begin; k < run.end; ++k) {
+      if (run.fixed) {
+        k = firstMeeting(box, grown, k, run.end);  // boxes grown by the sure gap
+        if (k == run.end) break;
+      }
+      const Model::Pair& pair = m.pairs[k];
+      if (!run.fixed) {
+        const int other = pair.a == run.moving ? pair.b : pair.a;
+        placeGeom(other);
+        if (geometry::apart(box, p.geoms[other].bounds, pair.sure_gap)) continue;
+      }
+      const contact::Verdict v = m.test(p, pair);
+      if (v == contact::Verdict::kTouch) return Verdict::kColliding;
+      unsure = unsure || v == contact::Verdict::kUnsure;
     }
-    const contact::Verdict v = model_->test(*pose_, pair);
-    if (v == contact::Verdict::kTouch) {
-      pose_->last_touch = k;
-      return Verdict::kColliding;
-    }
-    unsure = unsure || v == contact::Verdict::kUnsure;
   }
   return unsure ? Verdict::kUncertain : Verdict::kFree;
 }
 
-PlanarArmChecker::Verdict PlanarArmChecker::classify(const double* q) {
+PlanarArmChecker::Verdict PlanarArmChecker::classifyAt(const double* q, std::uint32_t skipped) {
+  const Model& m = *model_;
+  Pose& p = *pose_;
+  bool posed = false, unsure = false;
+  for (std::size_t g = 0; g < m.groups.size(); ++g) {
+    const Model::Group& group = m.groups[g];
+    if (group.joints & skipped) continue;
+    std::uint64_t* memo = nullptr;
+    if (group.memo) {
+      // The group's answer depends on its joints' values alone: memoised by their bits.
+      const int* key = group.key.data();
+      const std::size_t size = group.key.size();
+      std::uint64_t hash = 0;
+      for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bitsOf(q[key[i]])) * kHashMultiplier;
+      Pose::Memo& table = p.memo[g];
+      memo = table.entries.data() + (hash >> table.shift) * (size + 1);
+      bool hit = memo[0] != Pose::kNoVerdict;
+      for (std::size_t i = 0; hit && i < size; ++i) hit = memo[1 + i] == bitsOf(q[key[i]]);
+      if (hit) {
+        const auto v = static_cast<Verdict>(memo[0]);
+        if (v == Verdict::kColliding) return v;
+        unsure = unsure || v == Verdict::kUncertain;
+        continue;
+      }
+      memo[0] = Pose::kNoVerdict;  // until the verdict for the new key is in
+      for (std::size_t i = 0; i < size; ++i) memo[1 + i] = bitsOf(q[key[i]]);
+    }
+    if (!posed) {
+      computeFrames(q, skipped);  // the geoms are placed as their groups need them
+      posed = true;
+    }
+    const Verdict v = classifyGroup(g);
+    if (memo) memo[0] = static_cast<std::uint64_t>(v);
+    if (v == Verdict::kColliding) return v;
+    unsure = unsure || v == Verdict::kUncertain;
+  }
+  return unsure ? Verdict::kUncertain : Verdict::kFree;
+}
+
+PlanarArmChecker::Verdict PlanarArmChecker::classify(const double* q) { return classifyAt(q, 0); }
+
+PlanarArmChecker::Verdict PlanarArmChecker::classifyUnscreened(const double* q) {
   computePoses(q);
-  return classifyPosed();
+  bool unsure = false;
+  for (const Model::Pair& pair : model_->pairs) {
+    const contact::Verdict v = model_->test(*pose_, pair);
+    if (v == contact::Verdict::kTouch) return Verdict::kColliding;
+    unsure = unsure || v == contact::Verdict::kUnsure;
+  }
+  return unsure ? Verdict::kUncertain : Verdict::kFree;
 }
 
 CollisionChecker& PlanarArmChecker::fallback() {
@@ -929,7 +1108,7 @@ CollisionChecker& PlanarArmChecker::fallback() {
 
 bool PlanarArmChecker::isColliding(const double* q) {
   ++collision_checks_;
-  const Verdict v = classify(q);
+  const Verdict v = classifyAt(q, 0);
   if (v != Verdict::kUncertain) return v == Verdict::kColliding;
   return fallback().isColliding(q);
 }
@@ -938,23 +1117,16 @@ bool PlanarArmChecker::isPrefixColliding(const double* q, std::size_t joints) {
   ++collision_checks_;
   prefix_q_.assign(dof(), 0.0);
   std::copy(q, q + std::min(joints, dof()), prefix_q_.begin());
-  computePoses(prefix_q_.data());
   const std::uint32_t later = joints >= 32 ? 0u : ~((std::uint32_t{1} << joints) - 1);
-  bool unsure = false;
-  for (const Model::Pair& pair : model_->pairs) {
-    if ((model_->geoms[pair.a].joints | model_->geoms[pair.b].joints) & later) continue;
-    const contact::Verdict v = model_->test(*pose_, pair);
-    if (v == contact::Verdict::kTouch) return true;
-    unsure = unsure || v == contact::Verdict::kUnsure;
-  }
-  if (!unsure) return false;
+  const Verdict v = classifyAt(prefix_q_.data(), later);
+  if (v != Verdict::kUncertain) return v == Verdict::kColliding;
   // As isColliding: MuJoCo's answer where rounding could tip it, so both checkers give
   // the same heuristic and hence the same plans.
   return fallback().isPrefixColliding(prefix_q_.data(), joints);
 }
 
 std::array<double, 3> PlanarArmChecker::endEffector(const double* q) {
-  computeFrames(q);
+  computeFrames(q, 0);
   const int b = model_->site_body;
   const Pose::Frame& frame = pose_->frames[b];
   const Vec3 p = frame.origin + rotate(frame.cos, frame.sin, model_->site_pos);

@@ -7,9 +7,12 @@
 // query then runs planar forward kinematics (every hinge turns about world z) and, for each
 // pair, MuJoCo's bounding-sphere filter and the contact condition of MuJoCo's own pair
 // function (see primitive_contacts.h), MuJoCo's answer even where it differs from the
-// geometry (mjc_CapsuleBox misses some capsules that pass through a box). Consecutive
-// lattice queries repeat joint values bit for bit, so a query recomputes only the bodies
-// whose joints changed (with the sines and cosines of angles seen before). Where rounding
+// geometry (mjc_CapsuleBox misses some capsules that pass through a box). Most pairs are
+// decided before either: every such function answers "no contact" for geoms farther apart
+// than the band, and so are any two whose boxes in the plane are. Consecutive lattice
+// queries repeat joint values bit for bit, so a query recomputes only the bodies whose
+// joints changed (with the sines and cosines of angles seen before), and the answer of the
+// pairs moved by the first joints only is memoised by those joints' values. Where rounding
 // could tip MuJoCo's answer (a pair within a small band of touching, a threshold MuJoCo
 // decides on), it asks MuJoCo through an owned CollisionChecker instead, so isColliding()
 // equals CollisionChecker::isColliding() on every configuration;
@@ -73,6 +76,9 @@ class PlanarArmChecker : public ArmChecker {
 
   /// The native answer at `q` without asking MuJoCo: kUncertain where isColliding() would.
   Verdict classify(const double* q);
+  /// The same answer the long way, for tests: every pair's own test, none skipped by the
+  /// boxes around the geoms or answered from the memo of earlier queries.
+  Verdict classifyUnscreened(const double* q);
 
   /// The smallest signed distance between the pairs' geometries at `q`, without the band:
   /// exact up to rounding where apart; in penetration minus the depth for sphere, capsule
@@ -98,11 +104,14 @@ class PlanarArmChecker : public ArmChecker {
   struct Model;
   struct Pose;
   void calibrate(mjData* data);
-  // The frames of the moving bodies at q; a body's geoms placed in its frame; both.
-  void computeFrames(const double* q);
+  // The frames at q of the moving bodies that none of the `skipped` joints moves; a body's
+  // geoms placed in its frame; all of both.
+  void computeFrames(const double* q, std::uint32_t skipped);
   void place(std::size_t body);
   void computePoses(const double* q);
-  Verdict classifyPosed();
+  // The pairs of the groups that move none of the `skipped` joints; the pairs of one group.
+  Verdict classifyAt(const double* q, std::uint32_t skipped);
+  Verdict classifyGroup(std::size_t group);
   CollisionChecker& fallback();  // counts the call, makes the checker when first needed
 
   std::shared_ptr<const Scene> scene_;
