@@ -41,6 +41,11 @@ constexpr double kSortedBand = 1e-6;
 // joints hit half the time, 2^12 a third). 2 MiB at most, for three joints or more.
 constexpr int kTrigBits = 12;
 int memoBits(std::size_t joints) { return joints <= 1 ? 12 : joints == 2 ? 15 : 16; }
+// A memo that misses kMemoMisses lookups of full queries in a row rests for kMemoRest of
+// them: random configurations (an RRT's) never repeat, and a miss in the larger tables
+// costs about an L3 access, while a lattice search, even from a cold table, finds some of
+// its values again at once (its hit rates are 30-90 %).
+constexpr std::uint32_t kMemoMisses = 1024, kMemoRest = 8192;
 constexpr std::uint64_t kHashMultiplier = 0x9E3779B97F4A7C15ull;  // 2^64 / golden ratio
 
 Vec3 vec(const double* p) { return {p[0], p[1], p[2]}; }
@@ -311,7 +316,9 @@ struct PlanarArmChecker::Pose {
   static constexpr std::uint64_t kNoVerdict = ~std::uint64_t{0};
   struct Memo {
     std::vector<std::uint64_t> entries;
-    int shift = 64;  // 64 - log2 of the entries
+    int shift = 64;            // 64 - log2 of the entries
+    std::uint32_t misses = 0;  // in a row
+    std::uint32_t rest = 0;    // queries left without lookups
   };
   std::vector<Memo> memo;
   std::vector<double> last_q;  // jointClearance() memo
@@ -1052,25 +1059,35 @@ PlanarArmChecker::Verdict PlanarArmChecker::classifyAt(const double* q, std::uin
   const Model& m = *model_;
   Pose& p = *pose_;
   bool posed = false, unsure = false;
+  // Prefix queries neither rest a memo nor count its misses: their breadth-first sweeps visit
+  // each value once, and store verdicts that the search's queries look up later.
+  const bool full = skipped == 0;
   for (std::size_t g = 0; g < m.groups.size(); ++g) {
     const Model::Group& group = m.groups[g];
     if (group.joints & skipped) continue;
     std::uint64_t* memo = nullptr;
-    if (group.memo) {
+    Pose::Memo* table = group.memo ? &p.memo[g] : nullptr;
+    if (table && full && table->rest > 0) {
+      --table->rest;
+    } else if (table) {
       // The group's answer depends on its joints' values alone: memoised by their bits.
       const int* key = group.key.data();
       const std::size_t size = group.key.size();
       std::uint64_t hash = 0;
       for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bitsOf(q[key[i]])) * kHashMultiplier;
-      Pose::Memo& table = p.memo[g];
-      memo = table.entries.data() + (hash >> table.shift) * (size + 1);
+      memo = table->entries.data() + (hash >> table->shift) * (size + 1);
       bool hit = memo[0] != Pose::kNoVerdict;
       for (std::size_t i = 0; hit && i < size; ++i) hit = memo[1 + i] == bitsOf(q[key[i]]);
       if (hit) {
+        table->misses = 0;
         const auto v = static_cast<Verdict>(memo[0]);
         if (v == Verdict::kColliding) return v;
         unsure = unsure || v == Verdict::kUncertain;
         continue;
+      }
+      if (full && ++table->misses == kMemoMisses) {
+        table->misses = 0;
+        table->rest = kMemoRest;
       }
       memo[0] = Pose::kNoVerdict;  // until the verdict for the new key is in
       for (std::size_t i = 0; i < size; ++i) memo[1 + i] = bitsOf(q[key[i]]);
