@@ -35,17 +35,10 @@ constexpr double kBand = 1e-11;
 constexpr double kSortedBand = 1e-6;
 
 // Sizes of the direct-mapped caches, as powers of two: the sines and cosines (shared by
-// all bodies), and a group's memo by how many joints key it: a lattice of 256 units with 8
-// checks a step has 2048 values per joint, and a search visits a small part of the
-// combinations of more (measured on the paper's 4-link tasks: 2^16 entries for three
-// joints hit half the time, 2^12 a third). 2 MiB at most, for three joints or more.
+// all bodies), and the memo of a group keyed by one joint (64 KiB): a lattice of 256 units
+// with 8 checks a step has 2048 values per joint.
 constexpr int kTrigBits = 12;
-int memoBits(std::size_t joints) { return joints <= 1 ? 12 : joints == 2 ? 15 : 16; }
-// A memo that misses kMemoMisses lookups of full queries in a row rests for kMemoRest of
-// them: random configurations (an RRT's) never repeat, and a miss in the larger tables
-// costs about an L3 access, while a lattice search, even from a cold table, finds some of
-// its values again at once (its hit rates are 30-90 %).
-constexpr std::uint32_t kMemoMisses = 1024, kMemoRest = 8192;
+constexpr int kMemoBits = 12;
 constexpr std::uint64_t kHashMultiplier = 0x9E3779B97F4A7C15ull;  // 2^64 / golden ratio
 
 Vec3 vec(const double* p) { return {p[0], p[1], p[2]}; }
@@ -230,14 +223,16 @@ struct PlanarArmChecker::Model {
     bool fixed = true;  // the other geoms are fixed
     std::size_t begin = 0, end = 0;
   };
-  // Pairs whose answers depend on the same joints (those that move either geom). Unless
-  // those are all the arm's joints, the group's verdict is memoised by their values, since
-  // lattice queries in a row mostly keep the first joints' values.
+  // Pairs whose answers depend on the same joints (those that move either geom). If that
+  // is one joint and the arm has more, the group's verdict is memoised by its value: the
+  // first link's obstacles, asked about again whenever a later joint turns. (Groups of more
+  // joints would hit less, a search visiting a small part of their combinations, from
+  // tables beyond the caches: on the paper's 3- and 4-link tasks, memoising them saved
+  // 10-20 % of the instructions and cost more than that in time.)
   struct Group {
     std::uint32_t joints = 0;
-    std::vector<int> key;  // indices into the configuration of those joints
+    int key = -1;  // memoised: the index into the configuration of its joint
     std::vector<Run> runs;
-    bool memo = false;
   };
 
   std::vector<Joint> joints;
@@ -311,16 +306,10 @@ struct PlanarArmChecker::Pose {
     if (t.bits != bits) t = {bits, std::cos(radians), std::sin(radians)};
     return t;
   }
-  // Per group, its memo: direct-mapped entries of a verdict (kNoVerdict if none) and the
-  // key it is for (the bits of the group's joint values), one after the other.
+  // Per memoised group, direct-mapped entries of a verdict (kNoVerdict if none) and the
+  // bits of the joint value it is for, one after the other.
   static constexpr std::uint64_t kNoVerdict = ~std::uint64_t{0};
-  struct Memo {
-    std::vector<std::uint64_t> entries;
-    int shift = 64;            // 64 - log2 of the entries
-    std::uint32_t misses = 0;  // in a row
-    std::uint32_t rest = 0;    // queries left without lookups
-  };
-  std::vector<Memo> memo;
+  std::vector<std::vector<std::uint64_t>> memo;
   std::vector<double> last_q;  // jointClearance() memo
   double last_horizon = -1.0;
   std::vector<double> last_radians;
@@ -655,9 +644,10 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     kept.push_back(std::move(p));
   }
   pairs = std::move(kept);
-  // The groups, fewest joints first (the likeliest to be memoised), and their runs: the
-  // fixed geoms' boxes by their left sides, so that a scan can stop (firstMeeting()), the
-  // others in the Kind order (the cheap tests first).
+  // The groups, fewest joints first (the memoised ones first: an answer from the memo can
+  // end a query before any pose is computed), and their runs: the fixed geoms' boxes by
+  // their left sides, so that a scan can stop (firstMeeting()), the others in the Kind
+  // order (the cheap tests first).
   auto used = [&](const Pair& p) { return geoms[p.a].joints | geoms[p.b].joints; };
   auto moving = [&](const Pair& p) { return geoms[p.a].body >= 0 ? p.a : p.b; };
   auto fixedOther = [&](const Pair& p) { return geoms[p.a].body < 0 || geoms[p.b].body < 0; };
@@ -683,9 +673,8 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     if (groups.empty() || groups.back().joints != joints_used) {
       Group group;
       group.joints = joints_used;
-      group.memo = joints_used != all;
-      for (int j = 0; j < 32; ++j) {
-        if (joints_used & (std::uint32_t{1} << j)) group.key.push_back(j);
+      for (int j = 0; j < 32 && joints_used != all; ++j) {
+        if (joints_used == std::uint32_t{1} << j) group.key = j;
       }
       groups.push_back(std::move(group));
     }
@@ -735,13 +724,7 @@ PlanarArmChecker::PlanarArmChecker(std::shared_ptr<const Scene> scene) : scene_(
   }
   pose_->trig.assign(std::size_t{1} << kTrigBits, {bitsOf(0.0), std::cos(0.0), std::sin(0.0)});
   for (const Model::Group& group : model->groups) {
-    Pose::Memo memo;
-    if (group.memo) {
-      const int bits = memoBits(group.key.size());
-      memo.shift = 64 - bits;
-      memo.entries.assign((std::size_t{1} << bits) * (group.key.size() + 1), Pose::kNoVerdict);
-    }
-    pose_->memo.push_back(std::move(memo));
+    pose_->memo.emplace_back(group.key >= 0 ? std::size_t{2} << kMemoBits : 0, Pose::kNoVerdict);
   }
   pose_->joint_q.resize(dof());
   pose_->last_radians.resize(dof());
@@ -1059,38 +1042,22 @@ PlanarArmChecker::Verdict PlanarArmChecker::classifyAt(const double* q, std::uin
   const Model& m = *model_;
   Pose& p = *pose_;
   bool posed = false, unsure = false;
-  // Prefix queries neither rest a memo nor count its misses: their breadth-first sweeps visit
-  // each value once, and store verdicts that the search's queries look up later.
-  const bool full = skipped == 0;
   for (std::size_t g = 0; g < m.groups.size(); ++g) {
     const Model::Group& group = m.groups[g];
     if (group.joints & skipped) continue;
     std::uint64_t* memo = nullptr;
-    Pose::Memo* table = group.memo ? &p.memo[g] : nullptr;
-    if (table && full && table->rest > 0) {
-      --table->rest;
-    } else if (table) {
-      // The group's answer depends on its joints' values alone: memoised by their bits.
-      const int* key = group.key.data();
-      const std::size_t size = group.key.size();
-      std::uint64_t hash = 0;
-      for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bitsOf(q[key[i]])) * kHashMultiplier;
-      memo = table->entries.data() + (hash >> table->shift) * (size + 1);
-      bool hit = memo[0] != Pose::kNoVerdict;
-      for (std::size_t i = 0; hit && i < size; ++i) hit = memo[1 + i] == bitsOf(q[key[i]]);
-      if (hit) {
-        table->misses = 0;
+    if (group.key >= 0) {
+      // The group's answer depends on its joint's value alone: memoised by its bits.
+      const std::uint64_t key = bitsOf(q[group.key]);
+      memo = p.memo[g].data() + 2 * ((key * kHashMultiplier) >> (64 - kMemoBits));
+      if (memo[0] != Pose::kNoVerdict && memo[1] == key) {
         const auto v = static_cast<Verdict>(memo[0]);
         if (v == Verdict::kColliding) return v;
         unsure = unsure || v == Verdict::kUncertain;
         continue;
       }
-      if (full && ++table->misses == kMemoMisses) {
-        table->misses = 0;
-        table->rest = kMemoRest;
-      }
       memo[0] = Pose::kNoVerdict;  // until the verdict for the new key is in
-      for (std::size_t i = 0; i < size; ++i) memo[1 + i] = bitsOf(q[key[i]]);
+      memo[1] = key;
     }
     if (!posed) {
       computeFrames(q, skipped);  // the geoms are placed as their groups need them

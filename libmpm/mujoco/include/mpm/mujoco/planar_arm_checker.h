@@ -12,10 +12,10 @@
 // than the band, and so are any two whose boxes in the plane are. Consecutive lattice
 // queries repeat joint values bit for bit, so a query recomputes only the bodies whose
 // joints changed (with the sines and cosines of angles seen before), and the answer of the
-// pairs moved by the first joints only is memoised by those joints' values. Where rounding
-// could tip MuJoCo's answer (a pair within a small band of touching, a threshold MuJoCo
-// decides on), it asks MuJoCo through an owned CollisionChecker instead, so isColliding()
-// equals CollisionChecker::isColliding() on every configuration;
+// pairs that a single joint moves (the first link's) is memoised by its value. Where
+// rounding could tip MuJoCo's answer (a pair within a small band of touching, a threshold
+// MuJoCo decides on), it asks MuJoCo through an owned CollisionChecker instead, so
+// isColliding() equals CollisionChecker::isColliding() on every configuration;
 // tests/mujoco/planar_arm_checker_test.cpp checks that.
 //
 // Supported (supports() says why not): hinges whose axes are world z in every configuration
