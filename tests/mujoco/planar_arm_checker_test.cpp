@@ -70,11 +70,14 @@ struct Tally {
   std::string first_mismatch;
 };
 
-// The native checker's verdict and answer at q against MuJoCo's.
+// The native checker's verdict and answer at q against MuJoCo's; and the verdict against
+// the one of every pair's own test (no pair skipped by the boxes, none answered from the
+// memo), which must be the same, kUncertain included.
 void compareAt(PlanarArmChecker& native, CollisionChecker& mujoco, const std::vector<double>& q,
                Tally& tally) {
   const bool expected = mujoco.isColliding(q.data());
   const Verdict verdict = native.classify(q.data());
+  const Verdict unscreened = native.classifyUnscreened(q.data());
   // isColliding() is classify() where that is certain (and asks MuJoCo where not).
   const bool answer = verdict == Verdict::kUncertain ? native.isColliding(q.data())
                                                      : verdict == Verdict::kColliding;
@@ -83,12 +86,13 @@ void compareAt(PlanarArmChecker& native, CollisionChecker& mujoco, const std::ve
   tally.uncertain += verdict == Verdict::kUncertain;
   const bool verdict_wrong =
       verdict != Verdict::kUncertain && (verdict == Verdict::kColliding) != expected;
-  if (answer != expected || verdict_wrong) {
+  if (answer != expected || verdict_wrong || verdict != unscreened) {
     if (tally.mismatches++ == 0) {
       std::ostringstream out;
       out.precision(17);
       out << "MuJoCo " << expected << ", native " << answer << " (verdict "
-          << static_cast<int>(verdict) << ") at q =";
+          << static_cast<int>(verdict) << ", every pair's " << static_cast<int>(unscreened)
+          << ") at q =";
       for (double v : q) out << " " << v;
       tally.first_mismatch = out.str();
     }
@@ -174,6 +178,61 @@ TEST_P(ShippedScenes, SameAnswersAsMujoco) {
   }
   RecordProperty("configurations",
                  std::to_string(random.checked + lattice.checked + boundary.checked));
+}
+
+// Along walks like the planner's (unit moves at 256 units, each sampled at 8 points, the
+// joint values computed from integers as the lattice does, so that they repeat bit for bit
+// and the memo answers; from random lattice points), with prefix checks in between (which
+// move the first links and leave the later ones behind): the same answers as MuJoCo, full
+// and prefix, and the same verdicts as every pair's own test.
+TEST_P(ShippedScenes, SameAnswersAlongLatticeWalks) {
+  const auto scene = shippedScene(GetParam().robot, GetParam().map);
+  PlanarArmChecker native(scene);
+  CollisionChecker mujoco(scene);
+  std::mt19937 rng(std::hash<std::string>{}(GetParam().map + GetParam().robot) & 0xffffff);
+  const std::size_t n = scene->dof();
+  const double sample = 2 * M_PI / (256 * 8);
+  std::vector<long> index(n, 0);  // in samples
+  std::vector<double> q(n, 0.0);
+  Tally walk;
+  long prefix_checked = 0, prefix_colliding = 0, prefix_mismatches = 0;
+  for (int move = 0; move < scaled(1000); ++move) {
+    if (move % 100 == 0) {  // from a random lattice point, to meet some contacts
+      const auto start = randomConfiguration(rng, *scene);
+      for (std::size_t j = 0; j < n; ++j) {
+        index[j] = 8 * std::lround(start[j] / (8 * sample));
+        q[j] = index[j] * sample;
+      }
+    }
+    const std::size_t j = std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+    const ArmJoint& joint = scene->joints()[j];
+    long sign = rng() % 2 ? 1 : -1;
+    const double next = (index[j] + 8 * sign) * sample;
+    if (!joint.wraps && (next < joint.lower || next > joint.upper)) sign = -sign;
+    for (int t = 0; t < 8; ++t) {
+      index[j] += sign;
+      q[j] = index[j] * sample;
+      // A prefix check first, now and then: the links it moves are where the next check
+      // finds them, the later ones are not.
+      if (n > 1 && rng() % 4 == 0) {
+        const std::size_t k = std::uniform_int_distribution<std::size_t>(1, n - 1)(rng);
+        const bool expected = mujoco.isPrefixColliding(q.data(), k);
+        ++prefix_checked;
+        prefix_colliding += expected;
+        if (native.isPrefixColliding(q.data(), k) != expected && prefix_mismatches++ == 0) {
+          ADD_FAILURE() << "prefix of " << k << " joints: MuJoCo " << expected << " at move "
+                        << move;
+        }
+      }
+      compareAt(native, mujoco, q, walk);
+    }
+  }
+  expectEqual(walk, "lattice walk");
+  EXPECT_EQ(prefix_mismatches, 0) << "of " << prefix_checked;
+  if (GetParam().map != "empty") {
+    EXPECT_GT(walk.colliding, 0);
+  }
+  RecordProperty("prefix_colliding", std::to_string(prefix_colliding));
 }
 
 TEST_P(ShippedScenes, SameEndEffectorAsMujoco) {
@@ -579,6 +638,35 @@ TEST_F(PlanarArmCheckerTest, IgnoresGeomsThatCannotCollide) {
               "<worldbody>");
   std::string why;
   EXPECT_TRUE(PlanarArmChecker::supports(*inline_(xml), &why)) << why;
+}
+
+// A <pair> of two geoms that never move: a group of pairs that no joint moves, its answer
+// MuJoCo's at every configuration (colliding everywhere when they touch).
+TEST_F(PlanarArmCheckerTest, DecidesPairsOfFixedGeoms) {
+  for (const double apart : {0.3, 0.5}) {
+    std::string xml = test::planarArm(2, 1.0,
+                                      test::sphere("left", -0.2, 1.5, 0.2) +
+                                          test::sphere("right", -0.2 + apart, 1.5, 0.2) +
+                                          test::box("crate", 1.5, -0.5, 0.2, 0.2),
+                                      "cylinder");
+    xml.replace(xml.find("</mujoco>"), 9,
+                "<contact><pair geom1=\"left\" geom2=\"right\"/></contact></mujoco>");
+    const auto scene = inline_(xml);
+    std::string why;
+    ASSERT_TRUE(PlanarArmChecker::supports(*scene, &why)) << why;
+    PlanarArmChecker native(scene);
+    CollisionChecker mujoco(scene);
+    std::mt19937 rng(11);
+    for (int i = 0; i < 200; ++i) {
+      const auto q = randomConfiguration(rng, *scene, i % 2 == 1);
+      const bool expected = mujoco.isColliding(q.data());
+      if (apart < 0.4) {
+        EXPECT_TRUE(expected);  // the balls overlap
+      }
+      EXPECT_EQ(native.isColliding(q.data()), expected);
+      EXPECT_EQ(native.classify(q.data()), native.classifyUnscreened(q.data()));
+    }
+  }
 }
 
 // A capsule that passes through a box with both ends outside it: MuJoCo 2.2.2's
