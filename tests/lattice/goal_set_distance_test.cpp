@@ -9,10 +9,10 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <map>
 #include <random>
 
 #include "brute_force.h"
+#include "lattice_cost_to_go.h"
 #include "mpm/lattice/lattice_planner.h"
 #include "mpm/lattice/lattice_problem.h"
 #include "toy_arm.h"
@@ -20,6 +20,8 @@
 namespace mpm {
 namespace {
 
+using test::allConfigs;
+using test::exactCostToGo;
 using test::randomFree;
 using test::ToyArm;
 
@@ -29,58 +31,11 @@ std::vector<JointRange> ranges(int n) {
   return r;
 }
 
-std::vector<LatticeConfig> allConfigs(const Lattice& lattice) {
-  std::vector<LatticeConfig> out;
-  LatticeConfig c(lattice.dof());
-  std::function<void(std::size_t)> enumerate = [&](std::size_t i) {
-    if (i == lattice.dof()) {
-      out.push_back(c);
-      return;
-    }
-    for (int v = lattice.minIndex(i); v <= lattice.maxIndex(i); ++v) {
-      c[i] = v;
-      enumerate(i + 1);
-    }
-  };
-  enumerate(0);
-  return out;
-}
-
 double eeDistance(ArmChecker& arm, const Lattice& lattice, const LatticeConfig& c, double x,
                   double y) {
   const std::vector<double> q = lattice.toRadians(c);
   const auto p = arm.endEffector(q.data());
   return std::hypot(p[0] - x, p[1] - y);
-}
-
-/// Exact cost to go (unit moves, the problem's own vertex and move checks) to the nearest
-/// goal configuration, by breadth-first search backwards from all of them.
-std::vector<double> exactCostToGo(const Lattice& lattice, LatticeProblem& problem,
-                                  const std::vector<LatticeConfig>& configs,
-                                  const std::vector<bool>& goal) {
-  std::map<LatticeConfig, std::size_t> index;
-  for (std::size_t i = 0; i < configs.size(); ++i) index[configs[i]] = i;
-  std::vector<double> dist(configs.size(), std::numeric_limits<double>::infinity());
-  std::vector<std::size_t> queue;
-  for (std::size_t i = 0; i < configs.size(); ++i) {
-    if (goal[i] && problem.isFree(configs[i])) {
-      dist[i] = 0.0;
-      queue.push_back(i);
-    }
-  }
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const LatticeConfig& from = configs[queue[head]];
-    for (int a = 0; a < lattice.numActions(); ++a) {
-      LatticeConfig to = from;
-      if (!lattice.applyAction(to.data(), a)) continue;
-      const std::size_t t = index.at(to);
-      if (dist[t] < std::numeric_limits<double>::infinity()) continue;
-      if (!problem.isFree(to) || !problem.isMoveFree(from.data(), a)) continue;
-      dist[t] = dist[queue[head]] + 1.0;
-      queue.push_back(t);
-    }
-  }
-  return dist;
 }
 
 TEST(GoalSetDistance, GoalSetIsTheGoalTestAndTheBoundIsAdmissibleAndConsistent) {

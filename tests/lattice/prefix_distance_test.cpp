@@ -11,6 +11,7 @@
 #include <random>
 
 #include "brute_force.h"
+#include "lattice_cost_to_go.h"
 #include "mpm/lattice/lattice_planner.h"
 #include "mpm/lattice/lattice_problem.h"
 #include "toy_arm.h"
@@ -20,45 +21,6 @@ namespace {
 
 using test::randomFree;
 using test::ToyArm;
-
-/// Exact cost to go of every configuration (unit moves, vertex and move checks as the
-/// problem's), by Dijkstra backwards from the goal: the same graph, undirected.
-std::vector<double> exactCostToGo(const Lattice& lattice, LatticeProblem& problem,
-                                  const LatticeConfig& goal, std::vector<LatticeConfig>& configs) {
-  // Index every configuration.
-  configs.clear();
-  LatticeConfig c(lattice.dof());
-  std::function<void(std::size_t)> enumerate = [&](std::size_t i) {
-    if (i == lattice.dof()) {
-      configs.push_back(c);
-      return;
-    }
-    for (int v = lattice.minIndex(i); v <= lattice.maxIndex(i); ++v) {
-      c[i] = v;
-      enumerate(i + 1);
-    }
-  };
-  enumerate(0);
-  std::map<LatticeConfig, std::size_t> index;
-  for (std::size_t i = 0; i < configs.size(); ++i) index[configs[i]] = i;
-  std::vector<double> dist(configs.size(), std::numeric_limits<double>::infinity());
-  // Unit costs: breadth first.
-  std::vector<std::size_t> queue{index.at(goal)};
-  dist[queue[0]] = 0.0;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    LatticeConfig from = configs[queue[head]];
-    for (int a = 0; a < lattice.numActions(); ++a) {
-      LatticeConfig to = from;
-      if (!lattice.applyAction(to.data(), a)) continue;
-      const std::size_t t = index.at(to);
-      if (dist[t] < std::numeric_limits<double>::infinity()) continue;
-      if (!problem.isFree(to) || !problem.isMoveFree(from.data(), a)) continue;
-      dist[t] = dist[queue[head]] + 1.0;
-      queue.push_back(t);
-    }
-  }
-  return dist;
-}
 
 TEST(PrefixDistance, IsAdmissibleAndConsistentOnWholeLattices) {
   std::mt19937 rng(21);
@@ -73,8 +35,10 @@ TEST(PrefixDistance, IsAdmissibleAndConsistentOnWholeLattices) {
                              maxEndEffectorStep(arm.reachFromJoint(), lattice.delta()));
       ASSERT_NE(problem.prefixDistance(), nullptr);
       EXPECT_EQ(problem.prefixDistance()->joints(), static_cast<std::size_t>(links - 1));
-      std::vector<LatticeConfig> configs;
-      const std::vector<double> exact = exactCostToGo(lattice, problem, goal, configs);
+      const std::vector<LatticeConfig> configs = test::allConfigs(lattice);
+      std::vector<bool> is_goal(configs.size());
+      for (std::size_t i = 0; i < configs.size(); ++i) is_goal[i] = configs[i] == goal;
+      const std::vector<double> exact = test::exactCostToGo(lattice, problem, configs, is_goal);
       int finite = 0, tighter = 0;
       for (std::size_t i = 0; i < configs.size(); ++i) {
         if (!problem.isFree(configs[i])) continue;
