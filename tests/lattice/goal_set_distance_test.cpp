@@ -25,12 +25,6 @@ using test::exactCostToGo;
 using test::randomFree;
 using test::ToyArm;
 
-std::vector<JointRange> ranges(int n) {
-  std::vector<JointRange> r{{"j1", true, 0, 0}};
-  for (int i = 1; i < n; ++i) r.push_back({"j" + std::to_string(i + 1), false, -M_PI, M_PI});
-  return r;
-}
-
 double eeDistance(ArmChecker& arm, const Lattice& lattice, const LatticeConfig& c, double x,
                   double y) {
   const std::vector<double> q = lattice.toRadians(c);
@@ -41,7 +35,7 @@ double eeDistance(ArmChecker& arm, const Lattice& lattice, const LatticeConfig& 
 TEST(GoalSetDistance, GoalSetIsTheGoalTestAndTheBoundIsAdmissibleAndConsistent) {
   std::mt19937 rng(5);
   for (int links : {2, 3}) {
-    const Lattice lattice(links == 2 ? 48 : 16, ranges(links));
+    const Lattice lattice(links == 2 ? 48 : 16, test::toyJointRanges(links));
     const std::vector<LatticeConfig> configs = allConfigs(lattice);
     for (int trial = 0; trial < 4; ++trial) {
       ToyArm arm(std::vector<double>(links, 2.0 / links),
@@ -85,7 +79,7 @@ TEST(GoalSetDistance, GoalSetIsTheGoalTestAndTheBoundIsAdmissibleAndConsistent) 
 
 TEST(GoalSetDistance, SameCostsAsTheStraightDistanceWithFewerExpansions) {
   std::mt19937 rng(9);
-  const Lattice lattice(128, ranges(2));
+  const Lattice lattice(128, test::toyJointRanges(2));
   const test::BruteForceWorld world = test::worldOf(lattice, 8, CostModel::unit());
   int fewer = 0, solved = 0;
   for (int trial = 0; trial < 10; ++trial) {
@@ -94,10 +88,7 @@ TEST(GoalSetDistance, SameCostsAsTheStraightDistanceWithFewerExpansions) {
     const EndEffectorGoal xy{coord(rng), coord(rng), 0.05};
     const LatticeTask task{randomFree(rng, lattice, arm), xy};
     const ArmReach reach{arm.reachFromJoint(), {0, 0}};
-    LatticePlannerOptions with, without;
-    without.problem.prefix_heuristic = false;
-    const LatticePlan a = planOnLattice(lattice, arm, reach, task, with);
-    const LatticePlan b = planOnLattice(lattice, arm, reach, task, without);
+    const auto [a, b] = test::withAndWithoutPrefixHeuristic(lattice, arm, reach, task);
     ASSERT_EQ(a.search.status, b.search.status);
     if (a.search.status != SearchStatus::kSolved) continue;
     ++solved;
@@ -118,17 +109,17 @@ TEST(GoalSetDistance, SameCostsAsTheStraightDistanceWithFewerExpansions) {
 }
 
 TEST(GoalSetDistance, LargeLatticesKeepTheStraightDistance) {
-  const Lattice lattice(256, ranges(3));  // 256 * 257 * 257 configurations
+  const Lattice lattice(256, test::toyJointRanges(3));  // 256 * 257 * 257 configurations
   ToyArm arm({0.7, 0.7, 0.6}, {});
   LatticeProblem problem(lattice, arm, EndEffectorGoal{1.0, 0.5, 0.05}, {},
                          maxEndEffectorStep(arm.reachFromJoint(), lattice.delta()));
   EXPECT_EQ(problem.goalSetDistance(), nullptr);
   EXPECT_FALSE(GoalSetDistance::fits(lattice, std::size_t{1} << 18));
-  EXPECT_TRUE(GoalSetDistance::fits(Lattice(256, ranges(2)), std::size_t{1} << 18));
+  EXPECT_TRUE(GoalSetDistance::fits(Lattice(256, test::toyJointRanges(2)), std::size_t{1} << 18));
 }
 
 TEST(GoalSetDistance, RejectsMisuse) {
-  const Lattice lattice(16, ranges(2));
+  const Lattice lattice(16, test::toyJointRanges(2));
   ToyArm arm({1.0, 1.0}, {});
   const auto d = [](const int*) { return 1.0; };
   EXPECT_THROW(GoalSetDistance(lattice, arm, d, 0.1, 0.0, 1 << 18), std::invalid_argument);

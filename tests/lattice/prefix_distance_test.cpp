@@ -70,10 +70,7 @@ TEST(PrefixDistance, SameCostsFewerExpansionsThanL1) {
     const LatticeTask task{randomFree(rng, lattice, arm),
                            ConfigurationGoal{randomFree(rng, lattice, arm)}};
     const ArmReach reach{arm.reachFromJoint(), {0, 0}};
-    LatticePlannerOptions with, without;
-    without.problem.prefix_heuristic = false;
-    const LatticePlan a = planOnLattice(lattice, arm, reach, task, with);
-    const LatticePlan b = planOnLattice(lattice, arm, reach, task, without);
+    const auto [a, b] = test::withAndWithoutPrefixHeuristic(lattice, arm, reach, task);
     ASSERT_EQ(a.search.status, b.search.status);
     if (a.search.status != SearchStatus::kSolved) continue;
     EXPECT_DOUBLE_EQ(a.search.cost, b.search.cost);
@@ -91,10 +88,7 @@ TEST(PrefixDistance, WalledOffFirstLinkEndsTheSearchAtOnce) {
   ToyArm arm({1.0, 1.0}, {{0.0, 0.6, 0.2}, {0.0, -0.6, 0.2}});
   const ArmReach reach{arm.reachFromJoint(), {0, 0}};
   const LatticeTask task{{0, 0}, ConfigurationGoal{{-32, 0}}};  // pointing right, then left
-  LatticePlannerOptions with, without;
-  without.problem.prefix_heuristic = false;
-  const LatticePlan a = planOnLattice(lattice, arm, reach, task, with);
-  const LatticePlan b = planOnLattice(lattice, arm, reach, task, without);
+  const auto [a, b] = test::withAndWithoutPrefixHeuristic(lattice, arm, reach, task);
   EXPECT_EQ(a.search.status, SearchStatus::kNoPath);
   EXPECT_EQ(b.search.status, SearchStatus::kNoPath);
   EXPECT_EQ(a.search.stats.expansions, 1u);

@@ -7,9 +7,11 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "mpm/lattice/lattice.h"
+#include "mpm/lattice/lattice_planner.h"
 #include "mpm/lattice/lattice_problem.h"
 
 namespace mpm::test {
@@ -59,6 +61,17 @@ inline std::vector<double> exactCostToGo(const Lattice& lattice, LatticeProblem&
     }
   }
   return dist;
+}
+
+/// The same task planned with the obstacle-aware heuristics (the default) and without them.
+inline std::pair<LatticePlan, LatticePlan> withAndWithoutPrefixHeuristic(const Lattice& lattice,
+                                                                         ArmChecker& arm,
+                                                                         const ArmReach& reach,
+                                                                         const LatticeTask& task) {
+  LatticePlannerOptions with, without;
+  without.problem.prefix_heuristic = false;
+  return {planOnLattice(lattice, arm, reach, task, with),
+          planOnLattice(lattice, arm, reach, task, without)};
 }
 
 }  // namespace mpm::test
