@@ -85,7 +85,8 @@ PlanFile readPlanFile(const std::string& path) {
   Json j;
   try {
     j = Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // Not only parse_error: a number no double holds (1e400) is nlohmann's out_of_range.
     throw std::runtime_error("plan file '" + path + "' is not JSON: " + e.what());
   }
   const Reader r(path);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mpm/bridge/joint_projection.h"
 #include "mpm/bridge/motion_validator.h"
 #include "mpm/bridge/state_validity_checker.h"
 
@@ -42,6 +43,8 @@ ob::StateSpacePtr makeStateSpace(const mujoco::Scene& scene) {
     space->addSubspace(sub, 1.0);
   }
   space->lock();
+  // Without a default projection KPIECE1, SBL and STRIDE stop in setup().
+  space->registerDefaultProjection(std::make_shared<JointProjection>(space.get()));
   return space;
 }
 
@@ -96,13 +99,15 @@ std::vector<JointRange> jointRanges(const ob::StateSpace& space) {
   return ranges;
 }
 
-void copyToJoints(const ob::StateSpace& space, const ob::State* state, double* q) {
-  const auto& c = compound(space);
+double jointValue(const ob::StateSpace& space, const ob::State* state, unsigned int i) {
   const auto* s = state->as<ob::CompoundState>();
-  for (unsigned int i = 0; i < c.getSubspaceCount(); ++i) {
-    q[i] = isSO2(c, i) ? s->as<ob::SO2StateSpace::StateType>(i)->value
-                       : s->as<ob::RealVectorStateSpace::StateType>(i)->values[0];
-  }
+  return isSO2(compound(space), i) ? s->as<ob::SO2StateSpace::StateType>(i)->value
+                                   : s->as<ob::RealVectorStateSpace::StateType>(i)->values[0];
+}
+
+void copyToJoints(const ob::StateSpace& space, const ob::State* state, double* q) {
+  const unsigned int n = compound(space).getSubspaceCount();
+  for (unsigned int i = 0; i < n; ++i) q[i] = jointValue(space, state, i);
 }
 
 std::vector<double> toJoints(const ob::StateSpace& space, const ob::State* state) {

@@ -93,6 +93,7 @@ void BadInputFiles::writeAll() {
   write("plan_text_angle.json", plan(kUnits, R"([[0.0,0.0],["x",0.0],[0.05,0.0]])"));
   write("plan_out_of_range.json", plan(kUnits, "[[0.0,0.0],[0.0245,4.0],[0.05,0.0]]"));
   write("plan_huge_angle.json", plan(kUnits, "[[0.0,0.0],[1e300,0.0],[0.05,0.0]]"));
+  write("plan_overflow.json", plan(kUnits, "[[0.0,0.0],[1e400,0.0],[0.05,0.0]]"));
   write("plan_huge_units.json", plan("[[0,0],[99999999999,0],[2,0]]", kRadians));
   write("plan_no_path.json", R"({"status": "timeout", "cost": null, "path_units": [], "path": [], )"
                              R"("request": {"scene": "inline", "units": 256, "start_units": [0,0], )"

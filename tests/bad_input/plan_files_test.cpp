@@ -29,6 +29,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "value 4 rad is outside its range"}),
         replay("huge_angle", "plan_huge_angle.json",
                {"field 'path[1]': joint 1 ('joint1') value 1e+300 rad is beyond"}),
+        // No double holds 1e400: nlohmann's out_of_range, not its parse_error.
+        replay("overflowing_number", "plan_overflow.json",
+               {"plan file '{dir}/plan_overflow.json' is not JSON", "number overflow"}),
         replay("huge_lattice_value", "plan_huge_units.json",
                {"field 'path_units[1]' holds 99999999999, too large"}),
         replay("no_path", "plan_no_path.json",

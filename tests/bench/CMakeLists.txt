@@ -4,3 +4,12 @@ add_test(NAME bench.end_to_end COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(bench.end_to_end PROPERTIES
   ENVIRONMENT "MPM_EXECUTABLE=$<TARGET_FILE:mpm_cli_main>;MPM_SCENES_DIR=${MPM_SCENES_DIR}"
   TIMEOUT 600)
+
+# The planner registry of `mpm bench`, in C++: every listed planner runs on the joint space.
+add_executable(bench_tests planner_specs_test.cpp)
+target_include_directories(bench_tests PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/ompl_bridge)
+target_compile_definitions(bench_tests PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}")
+target_link_libraries(bench_tests PRIVATE mpm_bench mpm::ompl_bridge mujoco::mujoco
+  GTest::gtest_main mpm_warnings)
+gtest_discover_tests(bench_tests)

@@ -103,6 +103,29 @@ TEST(Lattice, NearestSnapsAndNormalises) {
   EXPECT_THROW(lattice.nearest({0.0}), std::invalid_argument);  // wrong joint count
 }
 
+// An angle's index may leave every integer type; a wrapping joint reduces the angle first,
+// a limited one rejects it before rounding.
+TEST(Lattice, HugeAnglesWrapOrAreRejected) {
+  Lattice lattice(256, arm(2));
+  const double delta = 2.0 * M_PI / 256;
+  auto expected = [delta](double radians) {  // the nearest index in [-128, 128)
+    const long k = std::lround(std::remainder(radians, 2.0 * M_PI) / delta);
+    return static_cast<int>(k >= 128 ? k - 256 : k);
+  };
+  for (double turns : {1e6, 1e12, 1e18}) {
+    const double radians = 2.0 * M_PI * turns + 5.2 * delta;
+    double snap = 0.0;
+    EXPECT_EQ(lattice.nearestIndex(0, radians, &snap), expected(radians)) << turns;
+    EXPECT_LE(snap, delta / 2 + 1e-12) << turns;
+  }
+  double snap = -1.0;
+  const int index = lattice.nearestIndex(0, 1e300, &snap);
+  EXPECT_EQ(index, expected(1e300));
+  EXPECT_LE(snap, delta / 2 + 1e-12);
+  EXPECT_THROW(lattice.nearestIndex(1, 1e300), std::invalid_argument);
+  EXPECT_THROW(lattice.nearestIndex(1, -1e300), std::invalid_argument);
+}
+
 TEST(Lattice, DistanceGoesTheShortWayOnWrappingJointsOnly) {
   Lattice lattice(256, arm(2));
   EXPECT_EQ(lattice.distance(0, -120, 120), 16);

@@ -2,9 +2,12 @@
 // lattice planner, cfg and xy, on the experiment map.
 #include <gtest/gtest.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include <functional>
 
@@ -33,6 +36,10 @@ class SamplingPlannersTest : public test::BridgeTest, public ::testing::WithPara
   static ob::PlannerPtr make(const std::string& name, const ob::SpaceInformationPtr& si) {
     if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
     if (name == "RRT") return std::make_shared<og::RRT>(si);
+    // The projection-based planners run on the joint space's default projection.
+    if (name == "KPIECE1") return std::make_shared<og::KPIECE1>(si);
+    if (name == "SBL") return std::make_shared<og::SBL>(si);
+    if (name == "STRIDE") return std::make_shared<og::STRIDE>(si);
     return std::make_shared<og::PRM>(si);
   }
 };
@@ -74,7 +81,9 @@ TEST_P(SamplingPlannersTest, SolvesTheTaskWithOurCheckerAndValidator) {
 INSTANTIATE_TEST_SUITE_P(Planners, SamplingPlannersTest,
                          ::testing::Values(Case{"RRTConnect", false}, Case{"RRTConnect", true},
                                            Case{"RRT", false}, Case{"RRT", true},
-                                           Case{"PRM", false}, Case{"PRM", true}),
+                                           Case{"PRM", false}, Case{"PRM", true},
+                                           Case{"KPIECE1", false}, Case{"KPIECE1", true},
+                                           Case{"SBL", false}, Case{"STRIDE", false}),
                          [](const ::testing::TestParamInfo<Case>& p) {
                            return std::string(p.param.planner) + (p.param.xy ? "Xy" : "Cfg");
                          });

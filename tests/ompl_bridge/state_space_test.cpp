@@ -9,6 +9,7 @@
 
 #include "bridge_test.h"
 #include "mjcf.h"
+#include "mpm/bridge/joint_projection.h"
 #include "mpm/bridge/motion_validator.h"
 #include "mpm/bridge/state_validity_checker.h"
 
@@ -18,6 +19,31 @@ namespace {
 namespace ob = ompl::base;
 
 class StateSpaceTest : public test::BridgeTest {};
+
+// KPIECE1, SBL and STRIDE need a default projection; ours is the first two joints' values.
+TEST_F(StateSpaceTest, TheDefaultProjectionIsTheFirstTwoJoints) {
+  const auto scene = inlineScene(mpm::test::planarArm(3, 2.0 / 3, ""));
+  const auto space = makeStateSpace(*scene);
+  ASSERT_TRUE(space->hasDefaultProjection());
+  const auto projection = space->getDefaultProjection();
+  projection->setup();
+  ASSERT_EQ(projection->getDimension(), 2u);
+  const std::vector<double> q = {0.5, -1.25, 2.0};
+  ob::State* s = space->allocState();
+  copyFromJoints(*space, q, s);
+  Eigen::VectorXd p(2);
+  projection->project(s, p);
+  space->freeState(s);
+  EXPECT_EQ(p[0], 0.5);
+  EXPECT_EQ(p[1], -1.25);
+  // A twentieth of each range: 2 pi for the wrapping base, the limited joint's [-pi, pi].
+  ASSERT_EQ(projection->getCellSizes().size(), 2u);
+  EXPECT_NEAR(projection->getCellSizes()[0], 2 * M_PI / 20, 1e-12);
+  EXPECT_NEAR(projection->getCellSizes()[1], 2 * M_PI / 20, 1e-12);
+  EXPECT_EQ(JointProjection(space.get(), 3).getDimension(), 3u);
+  EXPECT_THROW(JointProjection(space.get(), 4), std::invalid_argument);
+  EXPECT_THROW(JointProjection(nullptr), std::invalid_argument);
+}
 
 TEST_F(StateSpaceTest, OneSubspacePerJointNamedAfterIt) {
   const auto scene = inlineScene(mpm::test::planarArm(3, 2.0 / 3, ""));

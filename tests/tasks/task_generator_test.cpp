@@ -46,6 +46,26 @@ TEST(TaskGenerator, ArmCollidingEverywhereIsAnError) {
                std::runtime_error);
 }
 
+// Solvable xy tasks with a tolerance no lattice configuration meets (1e-9 m on a 16-unit
+// lattice) are an error after a bounded number of draws, not an endless loop.
+TEST(TaskGenerator, NoSolvableTaskIsAnError) {
+  const Lattice lattice(16, test::toyJointRanges(2));
+  test::ToyArm arm({1.0, 1.0}, {});
+  TaskGeneratorOptions options;
+  options.xy = true;
+  options.solvable = true;
+  options.tolerance = 1e-9;
+  options.count = 1;
+  try {
+    generateTasks(lattice, arm, {arm.reachFromJoint(), {0, 0}}, options);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("in a row were unsolvable"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("goal tolerance"), std::string::npos) << e.what();
+  }
+}
+
 // --solvable keeps exactly the tasks an exhaustive brute-force search can solve, with their
 // optimal cost.
 TEST(TaskGenerator, SolvableKeepsOnlySolvableTasks) {

@@ -117,20 +117,25 @@ int Lattice::nearestIndex(std::size_t i, double radians, double* snap) const {
     msg << jointLabel(j, i) << ": value " << radians << " is not a finite angle";
     throw std::invalid_argument(msg.str());
   }
-  long k = std::lround(radians / delta_);
   if (j.wraps) {
+    // Reduce to [-pi, pi] before rounding: an angle of any finite size (1e300 rad) has an
+    // index that no integer type holds, and std::lround of it is unspecified.
+    const double reduced = std::remainder(radians, 2.0 * M_PI);
+    const long k = std::lround(reduced / delta_);
     long m = ((k % units_) + units_) % units_;  // [0, units)
     if (m >= units_ / 2) m -= units_;
     const double value = static_cast<double>(m) * delta_;
-    if (snap) *snap = std::abs(std::remainder(radians - value, 2.0 * M_PI));
+    if (snap) *snap = std::abs(std::remainder(reduced - value, 2.0 * M_PI));
     return static_cast<int>(m);
   }
+  // The range check comes before rounding, so the index below always fits an int.
   if (radians < j.lower - kRangeSlack || radians > j.upper + kRangeSlack) {
     std::ostringstream msg;
     msg << jointLabel(j, i) << ": value " << radians << " rad is outside its range [" << j.lower
         << ", " << j.upper << "]";
     throw std::invalid_argument(msg.str());
   }
+  long k = std::lround(radians / delta_);
   if (k < min_[i]) k = min_[i];
   if (k > max_[i]) k = max_[i];
   if (snap) *snap = std::abs(radians - static_cast<double>(k) * delta_);

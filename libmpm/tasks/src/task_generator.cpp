@@ -16,6 +16,21 @@ constexpr std::uint64_t kPocketExpansions = 200000;
 /// Draws without a free configuration after which the arm is taken to collide everywhere.
 constexpr int kMaxDraws = 1000000;
 
+/// Unsolvable draws in a row after which no task is taken to be solvable (a goal tolerance
+/// too small for any lattice configuration to meet, a start walled in everywhere). Healthy
+/// scenes reject a few tasks in ten, so this never ends a run that would have finished.
+constexpr int kMaxUnsolvableInARow = 1000;
+
+[[noreturn]] void throwNoSolvableTask(bool xy, double tolerance) {
+  std::string why = "the scene may leave every start walled in";
+  if (xy) {
+    why = "is the goal tolerance (" + std::to_string(tolerance) +
+          " m) too small for any lattice configuration to reach?";
+  }
+  throw std::runtime_error(std::to_string(kMaxUnsolvableInARow) +
+                           " random tasks in a row were unsolvable: " + why);
+}
+
 LatticeConfig randomFreeConfig(std::mt19937_64& rng, const Lattice& lattice,
                                LatticeProblem& problem) {
   LatticeConfig c(lattice.dof());
@@ -70,7 +85,12 @@ std::vector<TaskRecord> generateTasks(const Lattice& lattice, ArmChecker& checke
   const double radius = reach.total();
 
   std::vector<TaskRecord> tasks;
+  int unsolvable_in_a_row = 0;
   while (static_cast<int>(tasks.size()) < wanted) {
+    if (unsolvable_in_a_row == kMaxUnsolvableInARow) {
+      throwNoSolvableTask(options.xy, options.tolerance);
+    }
+    ++unsolvable_in_a_row;  // until this draw is kept
     TaskRecord r;
     r.task.start = randomFreeConfig(rng, lattice, oracle);
     if (options.xy) {
@@ -106,6 +126,7 @@ std::vector<TaskRecord> generateTasks(const Lattice& lattice, ArmChecker& checke
         r.astar_expansions = plan.search.stats.expansions;
       }
     }
+    unsolvable_in_a_row = 0;
     r.id = static_cast<int>(tasks.size());
     tasks.push_back(std::move(r));
     if (options.progress) options.progress(static_cast<int>(tasks.size()), wanted);

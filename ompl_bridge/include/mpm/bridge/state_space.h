@@ -38,6 +38,10 @@ void requireJointSpace(const ompl::base::StateSpace& space);
 /// The joints as a lattice sees them: SO2 subspaces wrap, real ones carry their bounds.
 std::vector<JointRange> jointRanges(const ompl::base::StateSpace& space);
 
+/// The value of joint i of `state` (radians).
+double jointValue(const ompl::base::StateSpace& space, const ompl::base::State* state,
+                  unsigned int i);
+
 /// Joint values of `state` in model order (radians) into q[0 .. dof).
 void copyToJoints(const ompl::base::StateSpace& space, const ompl::base::State* state, double* q);
 std::vector<double> toJoints(const ompl::base::StateSpace& space, const ompl::base::State* state);

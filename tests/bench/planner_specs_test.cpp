@@ -1,0 +1,75 @@
+// Every planner `mpm bench --planners` lists is usable on mpm's joint space: it sets up and
+// solves the default scene's configuration task without an exception. KPIECE1, SBL and
+// STRIDE stopped in setup() ("No projection evaluator specified") until the joint space had
+// a default projection.
+#include <gtest/gtest.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/planner_specs.h"
+#include "bridge_test.h"
+
+namespace mpm::bridge {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+std::vector<std::string> knownPlanners() {
+  std::vector<std::string> names;
+  std::stringstream list(apps::knownPlannerNames());
+  for (std::string name; std::getline(list, name, ',');) {
+    names.push_back(name.substr(name.find_first_not_of(' ')));
+  }
+  return names;
+}
+
+class KnownPlannersTest : public test::BridgeTest,
+                          public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(KnownPlannersTest, SetsUpAndSolvesOnTheJointSpace) {
+  const auto si = makeSpaceInformation(defaultScene());
+  og::SimpleSetup ss(si);
+  ss.setStartAndGoalStates(state(si, test::kStart), state(si, test::kCfgGoal));
+  ss.setPlanner(apps::makePlanner(apps::parsePlannerList(GetParam()).front(), si));
+  ASSERT_NO_THROW(ss.setup());
+  // Whether it solves in this time is the planner's business; that it runs is ours.
+  ob::PlannerStatus status;
+  ASSERT_NO_THROW(status = ss.solve(0.2));
+  EXPECT_NE(status, ob::PlannerStatus::CRASH);
+  EXPECT_NE(status, ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+  EXPECT_NE(status, ob::PlannerStatus::INVALID_START);
+  EXPECT_NE(status, ob::PlannerStatus::INVALID_GOAL);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bench, KnownPlannersTest, ::testing::ValuesIn([] {
+                           // LazyPRM* leaks states inside OMPL 1.5.2 on every solve
+                           // (docs/RELIABILITY.md), which LeakSanitizer would report under the asan
+                           // preset; it is left out.
+                           std::vector<std::string> names;
+                           for (const std::string& name : knownPlanners()) {
+                             if (name != "lazyprmstar") names.push_back(name);
+                           }
+                           return names;
+                         }()),
+                         [](const ::testing::TestParamInfo<std::string>& p) {
+                           std::string id;
+                           for (char c : p.param)
+                             id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return id;
+                         });
+
+TEST(KnownPlanners, TheListIsNotEmpty) {
+  const auto names = knownPlanners();
+  EXPECT_GE(names.size(), 20u);
+  EXPECT_NE(std::find(names.begin(), names.end(), "sbl"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "kpiece"), names.end());
+}
+
+}  // namespace
+}  // namespace mpm::bridge
