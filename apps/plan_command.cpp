@@ -186,11 +186,7 @@ int runPlan(const std::vector<std::string>& argv) {
   options.search.lazy = planner.lazy;
   if (max_expansions > 0)
     options.search.max_expansions = static_cast<std::uint64_t>(max_expansions);
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(time_limit));
-  options.search.stop = pollEvery(
-      kStopPollInterval, [deadline] { return std::chrono::steady_clock::now() >= deadline; });
+  options.search.deadline = deadlineIn(time_limit);
 
   const std::unique_ptr<ArmChecker> checker = mujoco::makeArmChecker(scene);
   // --memory-limit bounds the process: what it holds now (MuJoCo's model and data, the

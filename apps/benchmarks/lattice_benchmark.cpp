@@ -150,10 +150,7 @@ int run(const std::vector<std::string>& argv) {
     int shortcut_with_optimum = 0;
     for (TaskRecord& r : tasks) {
       const auto begin = std::chrono::steady_clock::now();
-      const auto deadline = begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        std::chrono::duration<double>(time_limit));
-      options.search.stop = pollEvery(
-          kStopPollInterval, [deadline] { return std::chrono::steady_clock::now() >= deadline; });
+      options.search.deadline = deadlineIn(time_limit);
       const LatticePlan plan = planOnLattice(lattice, *checker, scene->reach(), r.task, options);
       const double elapsed =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin)

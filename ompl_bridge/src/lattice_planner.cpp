@@ -385,17 +385,14 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   if (max_memory_mb_ > 0.0) {
     options.max_memory_bytes = static_cast<std::uint64_t>(max_memory_mb_ * kBytesPerMb);
   }
-  const double limit = time_limit_;
   // The condition at every expansion, as OMPL planners evaluate theirs once per iteration
-  // (an IterationTerminationCondition counts on that); the own clock at every 16th.
-  std::function<bool()> own_limit;
-  if (limit > 0.0) {
-    own_limit = pollEvery(kStopPollInterval, [begin, limit] {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >=
-             limit;
-    });
+  // (an IterationTerminationCondition counts on that); the own limit as the search's
+  // deadline, which it keeps across large reallocations too.
+  options.stop = [&ptc] { return ptc(); };
+  if (time_limit_ > 0.0) {
+    options.deadline = begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(time_limit_));
   }
-  options.stop = [&ptc, own_limit]() mutable { return ptc() || (own_limit && own_limit()); };
 
   start_key_ = problem.startKey(start_config);
   has_start_key_ = true;
@@ -433,7 +430,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   double cost = result.cost;
   if (shortcut_ && weight_ > 1.0) {
     PathShortcutOptions limits;
-    limits.stop = options.stop;
+    limits.stop = stopOrDeadline(options);
     shortcut_stats_ = shortcutPath(problem, path_keys_, limits);
     cost = shortcut_stats_->cost_after;
   }

@@ -911,6 +911,55 @@ TEST(BestFirstSearchLimits, MemoryLimit) {
   }
 }
 
+/// The open grid, claiming that every expansion may grow the problem's caches by `growth`.
+class GrowingGrid : public GridProblem {
+ public:
+  GrowingGrid(std::size_t growth) : GridProblem(bigOpenGrid()), growth_(growth) {}
+  std::size_t memoryGrowthBound() const override { return growth_; }
+
+ private:
+  std::size_t growth_;
+};
+
+TEST(BestFirstSearchLimits, DeadlinePassedStopsBeforeTheFirstExpansion) {
+  GridProblem grid = bigOpenGrid();
+  SearchOptions options;
+  options.deadline = deadlineIn(-1.0);
+  const SearchResult r = bestFirstSearch(grid, grid.start(), options);
+  EXPECT_EQ(r.status, SearchStatus::kTimeout);
+  EXPECT_EQ(r.stats.expansions, 0u);
+  options.deadline = deadlineIn(3600.0);
+  EXPECT_EQ(bestFirstSearch(grid, grid.start(), options).path,
+            bestFirstSearch(grid, grid.start(), SearchOptions{}).path);
+}
+
+// A reallocation no poll can interrupt is not started if it would end after the deadline:
+// before any has been timed the search assumes 1 ns a byte, so one of 10^15 bytes (11 days)
+// cannot end within the hour; one below the timed size (4 MiB) is never predicted.
+TEST(BestFirstSearchLimits, ReallocationThatWouldEndAfterTheDeadlineIsNotStarted) {
+  SearchOptions options;
+  options.deadline = deadlineIn(3600.0);
+  GrowingGrid huge(std::size_t{1} << 50);
+  const SearchResult stopped = bestFirstSearch(huge, huge.start(), options);
+  EXPECT_EQ(stopped.status, SearchStatus::kTimeout);
+  EXPECT_EQ(stopped.stats.expansions, 0u);
+  GrowingGrid small(std::size_t{1} << 20);
+  EXPECT_EQ(bestFirstSearch(small, small.start(), options).status, SearchStatus::kSolved);
+  options.deadline.reset();  // no deadline, nothing to predict against
+  EXPECT_EQ(bestFirstSearch(huge, huge.start(), options).status, SearchStatus::kSolved);
+}
+
+TEST(BestFirstSearchLimits, StopOrDeadlineAsksBoth) {
+  SearchOptions options;
+  EXPECT_FALSE(stopOrDeadline(options)());
+  options.deadline = deadlineIn(-1.0);
+  EXPECT_TRUE(stopOrDeadline(options)());
+  options.deadline = deadlineIn(3600.0);
+  EXPECT_FALSE(stopOrDeadline(options)());
+  options.stop = [] { return true; };
+  EXPECT_TRUE(stopOrDeadline(options)());
+}
+
 // ---------------------------------------------------------------------------------------
 // Options
 

@@ -79,7 +79,7 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
   if (options.shortcut && options.search.weight > 1.0 &&
       plan.search.status == SearchStatus::kSolved) {
     PathShortcutOptions limits = options.shortcut_limits;
-    limits.stop = options.search.stop;
+    limits.stop = stopOrDeadline(options.search);
     plan.shortcut = shortcutPath(problem, plan.search.path, limits);
     plan.search.cost = plan.shortcut->cost_after;
   }

@@ -42,6 +42,15 @@ constexpr std::uint64_t kEdgeTimingSample = 16;
 /// Enough that small searches never reallocate, small enough (~80 KB) to be free to zero.
 constexpr std::size_t kInitialStates = 1024;
 
+/// Expansions whose growth bound reaches this many bytes are timed against the deadline:
+/// smaller reallocations take well under a millisecond.
+constexpr std::uint64_t kTimedGrowthBytes = std::uint64_t{4} << 20;
+/// What a reallocation is taken to cost before one has been timed (1 GB/s: slower than
+/// this machine's ~4 GB/s for moving records and re-hashing them), and the margin on the
+/// measured cost, which varies with the page faults of the new buffers.
+constexpr double kAssumedSecondsPerGrowthByte = 1e-9;
+constexpr double kGrowthMargin = 2.0;
+
 void validateOptions(const SearchOptions& options) {
   if (!std::isfinite(options.weight) || !(options.weight >= 1.0)) {
     std::ostringstream message;
@@ -56,6 +65,10 @@ class Search {
  public:
   Search(SearchProblem& problem, const SearchOptions& options)
       : problem_(problem), options_(options), table_(kInitialStates, problem.keyBound()) {
+    if (options.deadline) {
+      past_deadline_ =
+          pollEvery(kStopPollInterval, [d = *options.deadline] { return Clock::now() >= d; });
+    }  // (kept apart from options.stop, which is asked at every expansion)
     open_.reserve(kInitialStates);
     successors_.reserve(64);
     successor_nodes_.reserve(64);
@@ -109,11 +122,30 @@ class Search {
       stats_.memory_bytes = std::max(stats_.memory_bytes, held);
       // Also stop if the expansion could grow a container past the limit: the limit then
       // bounds what the search ever holds, not only what it held at the last check.
-      if (held > options_.max_memory_bytes || held + growthBound() > options_.max_memory_bytes) {
+      const std::uint64_t growth = growthBound();
+      if (held > options_.max_memory_bytes || held + growth > options_.max_memory_bytes) {
         return SearchStatus::kMemoryLimit;
       }
       if (options_.stop && options_.stop()) return SearchStatus::kTimeout;
+      if (past_deadline_ && past_deadline_()) return SearchStatus::kTimeout;
+      if (growth < kTimedGrowthBytes || !options_.deadline) {
+        if (!expand(state)) return SearchStatus::kMemoryLimit;
+        continue;
+      }
+      // This expansion may reallocate a large container, which no poll can interrupt.
+      const Clock::time_point before = Clock::now();
+      const double per_byte =
+          seconds_per_growth_byte_ > 0.0 ? seconds_per_growth_byte_ : kAssumedSecondsPerGrowthByte;
+      const auto predicted =
+          std::chrono::duration<double>(kGrowthMargin * per_byte * static_cast<double>(growth));
+      if (before + std::chrono::duration_cast<Clock::duration>(predicted) >= *options_.deadline) {
+        return SearchStatus::kTimeout;
+      }
       if (!expand(state)) return SearchStatus::kMemoryLimit;
+      // The bound may not have been reached this time; the largest rate seen is kept.
+      const double took = std::chrono::duration<double>(Clock::now() - before).count();
+      seconds_per_growth_byte_ =
+          std::max(seconds_per_growth_byte_, took / static_cast<double>(growth));
     }
   }
 
@@ -258,6 +290,8 @@ class Search {
   std::vector<std::uint32_t> successor_nodes_;
   std::uint64_t closed_ = 0;
   std::uint32_t goal_ = kNoNode;
+  std::function<bool()> past_deadline_;   // options_.deadline, polled
+  double seconds_per_growth_byte_ = 0.0;  // the largest timed so far; 0 before the first
   Clock::duration edge_check_time_{0};
   std::uint64_t timed_edges_ = 0;
   SearchStats stats_;
@@ -272,6 +306,19 @@ std::function<bool()> pollEvery(unsigned interval, std::function<bool()> stop) {
     if (polls++ % interval == 0) stopped = stop && stop();
     return stopped;
   };
+}
+
+std::chrono::steady_clock::time_point deadlineIn(double seconds) {
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+std::function<bool()> stopOrDeadline(const SearchOptions& options) {
+  std::function<bool()> past;
+  if (options.deadline) {
+    past = pollEvery(kStopPollInterval, [d = *options.deadline] { return Clock::now() >= d; });
+  }
+  return [stop = options.stop, past]() mutable { return (stop && stop()) || (past && past()); };
 }
 
 SearchResult bestFirstSearch(SearchProblem& problem, StateKey start, const SearchOptions& options) {

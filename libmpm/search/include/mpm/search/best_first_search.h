@@ -16,12 +16,15 @@
 // Tie-breaking among equal f: larger g first (deeper, closer to the goal), then the entry
 // pushed last first. Both are deterministic, so the same problem gives the same path.
 //
-// Termination: `stop` is polled before every expansion; limits on expansions and on the
+// Termination: `stop` is polled before every expansion, a deadline (SearchOptions::deadline)
+// kept even across the reallocations of large containers; limits on expansions and on the
 // bytes held by the search's containers end the search with their own status.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include "mpm/search/search_problem.h"
 #include "mpm/search/search_result.h"
@@ -39,7 +42,21 @@ struct SearchOptions {
   std::uint64_t max_memory_bytes = std::numeric_limits<std::uint64_t>::max();
   /// Polled before every expansion; returning true ends the search with kTimeout.
   std::function<bool()> stop;
+  /// A wall-clock deadline, if any: the search ends with kTimeout once it has passed (the
+  /// clock read every kStopPollInterval expansions), or earlier, right before an expansion
+  /// that may reallocate a large container, if that reallocation would end after it. A
+  /// doubling state table moves and re-hashes every record at once (about 0.1 s at a few
+  /// million states), which a deadline polled between expansions cannot interrupt; the
+  /// search times its earlier reallocations to predict the next.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
+
+/// The deadline `seconds` from now (steady clock).
+std::chrono::steady_clock::time_point deadlineIn(double seconds);
+
+/// The options' stop callback and deadline as one callback (the deadline polled every
+/// kStopPollInterval calls), for work after the search under the same limits.
+std::function<bool()> stopOrDeadline(const SearchOptions& options);
 
 /// `stop` asked at the first and then every `interval`-th poll only, and true from its
 /// first true on. For a clock: reading one costs 25-50 ns in a VM, as much as a tenth of a
