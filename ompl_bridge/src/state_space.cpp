@@ -25,6 +25,20 @@ bool isSO2(const ob::CompoundStateSpace& space, unsigned int i) {
   return space.getSubspace(i)->getType() == ob::STATE_SPACE_SO2;
 }
 
+// A wrapping joint. OMPL 1.5.2's SO2StateSpace::interpolate can return exactly pi (the
+// short way from 3pi/4 to -3pi/4, half way), which its own satisfiesBounds() rejects
+// ([-pi, pi) as enforceBounds() maps it), so that SO2StateSpace::distance() on the result
+// fails its assertion and aborts: PathSimplifier::smoothBSpline did that on lattice paths,
+// whose angles are exact binary fractions of pi. Interpolated values are wrapped here.
+class WrappingJointSpace : public ob::SO2StateSpace {
+ public:
+  void interpolate(const ob::State* from, const ob::State* to, double t,
+                   ob::State* state) const override {
+    ob::SO2StateSpace::interpolate(from, to, t, state);
+    enforceBounds(state);
+  }
+};
+
 }  // namespace
 
 ob::StateSpacePtr makeStateSpace(const mujoco::Scene& scene) {
@@ -33,7 +47,7 @@ ob::StateSpacePtr makeStateSpace(const mujoco::Scene& scene) {
   for (const mujoco::ArmJoint& joint : scene.joints()) {
     ob::StateSpacePtr sub;
     if (joint.wraps) {
-      sub = std::make_shared<ob::SO2StateSpace>();
+      sub = std::make_shared<WrappingJointSpace>();
     } else {
       auto real = std::make_shared<ob::RealVectorStateSpace>(1);
       real->setBounds(joint.lower, joint.upper);
@@ -140,6 +154,11 @@ void copyFromJoints(const ob::StateSpace& space, const std::vector<double>& q, o
 double jointDistance(const ob::StateSpace& space, const ob::State* a, const ob::State* b,
                      unsigned int i) {
   const auto& c = compound(space);
+  if (isSO2(c, i)) {
+    // Not SO2StateSpace::distance, which aborts on pi (see WrappingJointSpace): a space a
+    // user built from plain SO2 subspaces may hand the validators such states.
+    return std::abs(std::remainder(jointValue(space, a, i) - jointValue(space, b, i), 2.0 * M_PI));
+  }
   return c.getSubspace(i)->distance(a->as<ob::CompoundState>()->components[i],
                                     b->as<ob::CompoundState>()->components[i]);
 }

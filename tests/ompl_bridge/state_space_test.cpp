@@ -45,6 +45,36 @@ TEST_F(StateSpaceTest, TheDefaultProjectionIsTheFirstTwoJoints) {
   EXPECT_THROW(JointProjection(nullptr), std::invalid_argument);
 }
 
+// OMPL 1.5.2's SO2 interpolation returns exactly pi half way from 3pi/4 to -3pi/4, which
+// its own distance() rejects with an assertion that aborts (mpm bench crashed in OMPL's
+// B-spline smoothing of a lattice path, arm3_cfg task 17). Our wrapping joints wrap it.
+TEST_F(StateSpaceTest, InterpolationStaysWithinTheSo2Bounds) {
+  const auto scene = inlineScene(mpm::test::planarArm(3, 2.0 / 3, ""));
+  const auto space = makeStateSpace(*scene);
+  ob::State* a = space->allocState();
+  ob::State* b = space->allocState();
+  ob::State* mid = space->allocState();
+  copyFromJoints(*space, {0.75 * M_PI, 0.0, 0.0}, a);
+  copyFromJoints(*space, {-0.75 * M_PI, 0.0, 0.0}, b);
+  space->interpolate(a, b, 0.5, mid);
+  EXPECT_TRUE(space->satisfiesBounds(mid));
+  EXPECT_EQ(toJoints(*space, mid)[0], -M_PI);
+  EXPECT_NEAR(space->distance(a, mid), 0.25 * M_PI, 1e-12);
+  // The plain OMPL subspace does return pi there, so the wrapping is what fixes it.
+  ob::SO2StateSpace plain;
+  ob::State* p = plain.allocState();
+  ob::State* q = plain.allocState();
+  p->as<ob::SO2StateSpace::StateType>()->value = 0.75 * M_PI;
+  q->as<ob::SO2StateSpace::StateType>()->value = -0.75 * M_PI;
+  plain.interpolate(p, q, 0.5, p);
+  EXPECT_FALSE(plain.satisfiesBounds(p));
+  plain.freeState(p);
+  plain.freeState(q);
+  space->freeState(a);
+  space->freeState(b);
+  space->freeState(mid);
+}
+
 TEST_F(StateSpaceTest, OneSubspacePerJointNamedAfterIt) {
   const auto scene = inlineScene(mpm::test::planarArm(3, 2.0 / 3, ""));
   const auto space = makeStateSpace(*scene);
