@@ -29,4 +29,4 @@ run "2. 2 links, xy 4_2-dof_pos_hard, C = 1" $first2 --tasks "$paper/4_2-dof_pos
 run "3. 3 links, 3-dof_hard first 20, C = 1" $first3 --tasks "$paper/3-dof_hard.scen" --first 20 --checks-per-step 1 --planners astar,lazy-astar --time-limit 30
 run "3. 3 links, scenes/tasks/arm3_cfg.json, C = 8" --scene scenes/arm3_experiment.xml --tasks scenes/tasks/arm3_cfg.json --checks-per-step 8 --planners astar --time-limit 10
 run "4. 4 links, 4-dof_hard first 20, C = 1" $first4 --tasks "$paper/4-dof_hard.scen" --first 20 --checks-per-step 1 --planners astar,wastar10 --time-limit 30
-run "4. 4 links, scenes/tasks/arm4_cfg.json, C = 8" --scene scenes/arm4_experiment.xml --tasks scenes/tasks/arm4_cfg.json --checks-per-step 8 --planners astar,wastar10 --time-limit 10
+run "4. 4 links, scenes/tasks/arm4_cfg.json, C = 8" --scene scenes/arm4_experiment.xml --tasks scenes/tasks/arm4_cfg.json --checks-per-step 8 --planners astar,wastar5 --time-limit 10

@@ -45,11 +45,13 @@ constexpr std::size_t kInitialStates = 1024;
 /// Expansions whose growth bound reaches this many bytes are timed against the deadline:
 /// smaller reallocations take well under a millisecond.
 constexpr std::uint64_t kTimedGrowthBytes = std::uint64_t{4} << 20;
-/// What a reallocation is taken to cost before one has been timed (1 GB/s: slower than
-/// this machine's ~4 GB/s for moving records and re-hashing them), and the margin on the
-/// measured cost, which varies with the page faults of the new buffers.
+/// Reallocations that add at least this many bytes calibrate the prediction: smaller ones
+/// stay in the caches and are faster per byte than the large ones it is for.
+constexpr std::uint64_t kCalibratingGrowthBytes = std::uint64_t{32} << 20;
+/// What a reallocation is taken to cost, per byte the containers grow by, before one has
+/// been timed: 1 GB/s, slower than this machine's ~4 GB/s for moving records and
+/// re-hashing them.
 constexpr double kAssumedSecondsPerGrowthByte = 1e-9;
-constexpr double kGrowthMargin = 2.0;
 
 void validateOptions(const SearchOptions& options) {
   if (!std::isfinite(options.weight) || !(options.weight >= 1.0)) {
@@ -132,20 +134,28 @@ class Search {
         if (!expand(state)) return SearchStatus::kMemoryLimit;
         continue;
       }
-      // This expansion may reallocate a large container, which no poll can interrupt.
+      // This expansion may reallocate a large container, which no poll can interrupt. The
+      // bound counts the old and the new buffer of every container that could double, twice
+      // what a reallocation adds, so rate x bound carries a margin of 2 on the rate.
       const Clock::time_point before = Clock::now();
       const double per_byte =
           seconds_per_growth_byte_ > 0.0 ? seconds_per_growth_byte_ : kAssumedSecondsPerGrowthByte;
-      const auto predicted =
-          std::chrono::duration<double>(kGrowthMargin * per_byte * static_cast<double>(growth));
+      const auto predicted = std::chrono::duration<double>(per_byte * static_cast<double>(growth));
       if (before + std::chrono::duration_cast<Clock::duration>(predicted) >= *options_.deadline) {
         return SearchStatus::kTimeout;
       }
       if (!expand(state)) return SearchStatus::kMemoryLimit;
-      // The bound may not have been reached this time; the largest rate seen is kept.
-      const double took = std::chrono::duration<double>(Clock::now() - before).count();
-      seconds_per_growth_byte_ =
-          std::max(seconds_per_growth_byte_, took / static_cast<double>(growth));
+      // Timed only if a container did reallocate (the bound is reached only now and then),
+      // by more than the caches hold. The smallest rate seen is kept: a busy machine only
+      // ever makes one look slower.
+      const std::uint64_t after = bytes();
+      const std::uint64_t grew = after > held ? after - held : 0;
+      if (grew >= kCalibratingGrowthBytes) {
+        const double rate = std::chrono::duration<double>(Clock::now() - before).count() /
+                            static_cast<double>(grew);
+        seconds_per_growth_byte_ =
+            seconds_per_growth_byte_ > 0.0 ? std::min(seconds_per_growth_byte_, rate) : rate;
+      }
     }
   }
 
@@ -291,7 +301,7 @@ class Search {
   std::uint64_t closed_ = 0;
   std::uint32_t goal_ = kNoNode;
   std::function<bool()> past_deadline_;   // options_.deadline, polled
-  double seconds_per_growth_byte_ = 0.0;  // the largest timed so far; 0 before the first
+  double seconds_per_growth_byte_ = 0.0;  // the smallest timed so far; 0 before the first
   Clock::duration edge_check_time_{0};
   std::uint64_t timed_edges_ = 0;
   SearchStats stats_;
