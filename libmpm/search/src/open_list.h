@@ -14,6 +14,8 @@
 #include <new>
 #include <vector>
 
+#include "mpm/search/large_page_allocator.h"
+
 namespace mpm::detail {
 
 struct OpenEntry {
@@ -36,26 +38,9 @@ inline bool popsBefore(const OpenEntry& a, const OpenEntry& b) {
   return a.seq > b.seq;
 }
 
-/// Hands out 64-byte-aligned storage (C++17 aligned new), see OpenList.
-template <class T>
-struct CacheLineAllocator {
-  using value_type = T;
-  static constexpr std::align_val_t kAlignment{64};
-
-  CacheLineAllocator() = default;
-  template <class U>
-  CacheLineAllocator(const CacheLineAllocator<U>&) {}
-
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
-  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlignment); }
-
-  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
-  friend bool operator!=(const CacheLineAllocator&, const CacheLineAllocator&) { return false; }
-};
-
-/// The heap is 1-based (slot 0 is a dummy) on 64-byte-aligned storage, so the two children
-/// 2i and 2i + 1 of any entry share one cache line: a pop walking down a heap far larger
-/// than the cache takes one miss per level instead of up to two. Measured on a 1000x1000
+/// The heap is 1-based (slot 0 is a dummy) on 64-byte-aligned storage (LargePageAllocator), so the
+/// two children 2i and 2i + 1 of any entry share one cache line: a pop walking down a heap far
+/// larger than the cache takes one miss per level instead of up to two. Measured on a 1000x1000
 /// grid search with a 2M-entry open list: about 35% less time per search than 0-based.
 class OpenList {
  public:
@@ -118,7 +103,7 @@ class OpenList {
   }
 
  private:
-  std::vector<OpenEntry, CacheLineAllocator<OpenEntry>> heap_;
+  std::vector<OpenEntry, LargePageAllocator<OpenEntry>> heap_;
 };
 
 }  // namespace mpm::detail

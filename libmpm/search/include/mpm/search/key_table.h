@@ -30,6 +30,7 @@
 #include <new>
 #include <vector>
 
+#include "mpm/search/large_page_allocator.h"
 #include "mpm/search/search_problem.h"
 
 namespace mpm {
@@ -169,8 +170,8 @@ class KeyTable {
     void operator()(std::uint32_t* p) const { std::free(p); }
   };
 
-  std::vector<Record> records_;
-  std::vector<Slot> slots_;
+  std::vector<Record, LargePageAllocator<Record>> records_;
+  std::vector<Slot, LargePageAllocator<Slot>> slots_;
   std::size_t mask_ = 0;
   std::unique_ptr<std::uint32_t[], Free> dense_;
   std::uint64_t dense_bound_ = 0;
