@@ -27,7 +27,9 @@ def main():
     sets = [c.task_set(args.cfg_tasks).first(args.first),
             c.task_set(args.xy_tasks).first(args.first)]
     ctx.note("Tasks: %s; A* at w = 1, WA* above; 8 checks per step; time limit 60 s; the xy "
-             "goal radius 0.05 m, heuristic max(0, d - 0.05) / l" %
+             "goal radius 0.05 m; mpm plan's default heuristics (cfg: the prefix distance; "
+             "xy: the moves to the nearest goal configuration on lattices of up to 2^18 "
+             "configurations)" %
              ", ".join("%d of `%s`" % (len(s.tasks), s.label) for s in sets))
 
     runs = c.Runs(ctx, ["set", "weight", "task"])
