@@ -4,6 +4,7 @@ add_library(mpm_mujoco STATIC
   src/arm_checker_factory.cpp
   src/checker_pool.cpp
   src/collision_checker.cpp
+  src/collision_pairs.cpp
   src/geometry_3d.cpp
   src/plan_replay.cpp
   src/planar_arm_checker.cpp

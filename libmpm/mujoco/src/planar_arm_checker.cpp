@@ -6,11 +6,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <map>
-#include <set>
 #include <utility>
 #include <vector>
 
+#include "collision_pairs.h"
 #include "geometry_3d.h"
 #include "primitive_contacts.h"
 
@@ -120,24 +119,6 @@ const char* typeName(int type) {
 std::string objectName(const mjModel* m, mjtObj type, int id, const char* kind) {
   const char* n = mj_id2name(m, type, id);
   return n ? std::string(n) : std::string(kind) + " " + std::to_string(id);
-}
-
-// MuJoCo 2.2.2's mj_contactFilter: true if the pair is discarded.
-bool filteredOut(const mjModel* m, int g1, int g2, bool filter_parent) {
-  if (!(m->geom_contype[g1] & m->geom_conaffinity[g2]) &&
-      !(m->geom_contype[g2] & m->geom_conaffinity[g1])) {
-    return true;
-  }
-  const int weld1 = m->body_weldid[m->geom_bodyid[g1]];
-  const int weld2 = m->body_weldid[m->geom_bodyid[g2]];
-  if (weld1 == weld2) return true;
-  const int parent1 = m->body_weldid[m->body_parentid[weld1]];
-  const int parent2 = m->body_weldid[m->body_parentid[weld2]];
-  return filter_parent && weld1 && weld2 && (weld1 == parent2 || weld2 == parent1);
-}
-
-double assignedMargin(const mjModel* m, double margin) {
-  return (m->opt.enableflags & mjENBL_OVERRIDE) ? m->opt.o_margin : margin;
 }
 
 struct DataDeleter {
@@ -405,67 +386,8 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
   site_pos = vec(m->site_pos + 3 * scene.siteId());
   if (site_body < 0) return fail(why, "the end-effector site does not move with the arm");
 
-  // Every geom pair mj_collision could test (dynamic pairs through MuJoCo's filters, and
-  // predefined <pair>s, as the collision mode says), in MuJoCo's order within a pair.
-  const bool contacts_off =
-      (m->opt.disableflags & (mjDSBL_CONSTRAINT | mjDSBL_CONTACT)) != 0 || m->nconmax == 0;
-  const bool filter_parent = !(m->opt.disableflags & mjDSBL_FILTERPARENT);
-  // MuJoCo's broadphase pairs a body with every other when it can collide and is the world
-  // body with geoms, or is fixed to the world with a plane or height field; it pairs the
-  // rest by sweep and prune over bounding boxes sorted in single precision.
-  auto pairsWithAll = [&](int b) {
-    bool collides = false, flat = false;
-    for (int g = m->body_geomadr[b]; g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
-      collides = collides || m->geom_contype[g] || m->geom_conaffinity[g];
-      flat = flat || m->geom_type[g] == mjGEOM_PLANE || m->geom_type[g] == mjGEOM_HFIELD;
-    }
-    return collides && ((b == 0 && m->body_geomnum[0] > 0) || (m->body_weldid[b] == 0 && flat));
-  };
-  struct Candidate {
-    int g1, g2;
-    bool margin;  // a nonzero margin
-    bool sorted;  // only through the single-precision broadphase
-  };
-  std::vector<Candidate> candidates;
-  std::map<std::pair<int, int>, std::size_t> seen;
-  auto consider = [&](int g1, int g2, double margin, bool sorted) {
-    if (m->geom_type[g1] > m->geom_type[g2]) std::swap(g1, g2);
-    if (!mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]]) return;
-    const bool nonzero = assignedMargin(m, margin) != 0.0;
-    const auto [it, fresh] = seen.insert({{std::min(g1, g2), std::max(g1, g2)}, candidates.size()});
-    if (fresh) {
-      candidates.push_back({g1, g2, nonzero, sorted});
-    } else {
-      // Tested both ways: a contact either way counts.
-      candidates[it->second].margin = candidates[it->second].margin || nonzero;
-      candidates[it->second].sorted = candidates[it->second].sorted && sorted;
-    }
-  };
-  if (!contacts_off && m->opt.collision != mjCOL_PAIR) {
-    std::set<std::pair<int, int>> excluded;
-    for (int e = 0; e < m->nexclude; ++e) {
-      const int sig = m->exclude_signature[e];
-      excluded.insert({(sig >> 16) - 1, (sig & 0xFFFF) - 1});
-    }
-    for (int b1 = 0; b1 < m->nbody; ++b1) {
-      for (int b2 = b1 + 1; b2 < m->nbody; ++b2) {
-        if (excluded.count({b1, b2})) continue;
-        for (int i = 0; i < m->body_geomnum[b1]; ++i) {
-          for (int k = 0; k < m->body_geomnum[b2]; ++k) {
-            const int g1 = m->body_geomadr[b1] + i, g2 = m->body_geomadr[b2] + k;
-            if (filteredOut(m, g1, g2, filter_parent)) continue;
-            consider(g1, g2, std::max(m->geom_margin[g1], m->geom_margin[g2]),
-                     !pairsWithAll(b1) && !pairsWithAll(b2));
-          }
-        }
-      }
-    }
-  }
-  if (!contacts_off && m->opt.collision != mjCOL_DYNAMIC) {
-    for (int p = 0; p < m->npair; ++p) {
-      consider(m->pair_geom1[p], m->pair_geom2[p], m->pair_margin[p], false);
-    }
-  }
+  // Every geom pair mj_collision could test, in MuJoCo's order within a pair.
+  const std::vector<GeomPair> candidates = collisionPairs(m);
 
   // The geoms of those pairs, and what each pair is.
   std::vector<int> geom_index(m->ngeom, -1);
@@ -506,13 +428,13 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
            (body_index[m->geom_bodyid[g]] >= 0 ? ", moving" : ", fixed") + ")";
   };
 
-  for (const Candidate& c : candidates) {
+  for (const GeomPair& c : candidates) {
     const int g1 = c.g1, g2 = c.g2;
     const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
     const bool moving1 = body_index[m->geom_bodyid[g1]] >= 0;
     const bool moving2 = body_index[m->geom_bodyid[g2]] >= 0;
     const std::string what = describe(g1) + " and " + describe(g2);
-    if (c.margin) {
+    if (c.any_margin) {
       return fail(why, what + " may collide with a nonzero margin; only margin 0 is supported");
     }
     Kind kind;
