@@ -33,6 +33,7 @@
 #include "mpm/mujoco/collision_checker.h"
 #include "mpm/tasks/task_set.h"
 #include "mujoco_fixture.h"
+#include "raw_mujoco.h"
 
 namespace mpm::mujoco {
 namespace {
@@ -670,17 +671,43 @@ TEST_F(PlanarArmCheckerTest, DecidesPairsOfFixedGeoms) {
 }
 
 // A capsule that passes through a box with both ends outside it: MuJoCo 2.2.2's
-// mjc_CapsuleBox picks the near end (over the box's face) as the capsule's point nearest
-// to the box, finds it apart, and reports no contact. The native checker agrees with
-// MuJoCo, not with the geometry; its clearance (a geometric bound) certifies nothing there.
-TEST_F(PlanarArmCheckerTest, FollowsMujocoWhereItMissesACapsuleThroughABox) {
-  const auto scene = inline_(test::planarArm(2, 1.0, test::box("table", 1.35, 0.0, 0.2, 0.8)));
-  PlanarArmChecker native(scene);
-  CollisionChecker mujoco(scene);
-  const double through[2] = {-0.044, 0.255};  // link 2 crosses the box from x 1.0 to 1.98
-  EXPECT_FALSE(mujoco.isColliding(through));
-  EXPECT_EQ(native.classify(through), Verdict::kFree);
-  EXPECT_LE(native.clearance(through), 0.0);
+// mjc_CapsuleBox picks the near end (over the box's face) as the capsule's point nearest to
+// the box, finds it apart, and reports no contact. The native checker, as CollisionChecker,
+// decides a capsule-box pair by the geometry: a contact, found without asking MuJoCo. A box
+// whose face is 1e-6 beyond the capsule is free, also natively; one 1e-13 beyond it, within
+// the band, is left to CollisionChecker (free).
+TEST_F(PlanarArmCheckerTest, DecidesACapsuleThroughABoxByTheGeometry) {
+  // Straight along x: link 2's axis runs from (1, 0, 0.1) to (2, 0, 0.1), through the box
+  // [1.15, 1.55] x [-0.8, 0.8] x [-0.3, 0.3] (the `table` map's table).
+  const double straight[2] = {0.0, 0.0};
+  const auto through = inline_(test::planarArm(2, 1.0, test::box("table", 1.35, 0.0, 0.2, 0.8)));
+  PlanarArmChecker native(through);
+  CollisionChecker mujoco(through);
+  test::RawMujoco raw(through);
+  EXPECT_FALSE(raw.isColliding(straight));
+  EXPECT_EQ(native.classify(straight), Verdict::kColliding);
+  EXPECT_EQ(native.classifyUnscreened(straight), Verdict::kColliding);
+  EXPECT_TRUE(native.isColliding(straight));
+  EXPECT_TRUE(native.isPrefixColliding(straight, 2));
+  EXPECT_FALSE(native.isPrefixColliding(straight, 1));  // link 1 ends 0.15 short of it
+  EXPECT_TRUE(mujoco.isColliding(straight));
+  EXPECT_EQ(native.fallbacks(), 0u);
+  EXPECT_LE(native.clearance(straight), 0.0);
+  // The box beside link 2, its face parallel to the axis at 0.05 + 1e-6 and 0.05 + 1e-13
+  // from it: outside and inside the band of a world obstacle (1e-11 of the extent, ~3 here).
+  for (const double beyond : {1e-6, 1e-13}) {
+    const auto beside =
+        inline_(test::planarArm(2, 1.0, test::box("table", 1.35, 0.85 + beyond, 0.2, 0.8)));
+    PlanarArmChecker near(beside);
+    CollisionChecker near_mujoco(beside);
+    const bool inside_band = beyond < 1e-9;
+    EXPECT_FALSE(test::RawMujoco(beside).isColliding(straight));
+    EXPECT_FALSE(near_mujoco.isColliding(straight));
+    EXPECT_EQ(near.classify(straight), inside_band ? Verdict::kUncertain : Verdict::kFree)
+        << beyond;
+    EXPECT_FALSE(near.isColliding(straight));
+    EXPECT_EQ(near.fallbacks(), inside_band ? 1u : 0u);
+  }
 }
 
 // ---------------------------------------------------------------------------------------

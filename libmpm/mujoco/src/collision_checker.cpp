@@ -3,8 +3,21 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <limits>
+
+#include "collision_pairs.h"
+#include "geometry_3d.h"
 
 namespace mpm::mujoco {
+namespace {
+
+using geometry::Vec3;
+
+constexpr int kAllLevels = std::numeric_limits<int>::max();
+
+Vec3 vec(const double* p) { return {p[0], p[1], p[2]}; }
+
+}  // namespace
 
 CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene)
     : scene_(std::move(scene)), data_(mj_makeData(&scene_->model())) {
@@ -22,6 +35,12 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const Scene> scene)
     }
   }
   for (int g = 0; g < m.ngeom; ++g) geom_level_.push_back(body_level[m.geom_bodyid[g]]);
+  for (const GeomPair& p : collisionPairs(&m)) {
+    // MuJoCo's order within a pair puts the capsule first.
+    if (m.geom_type[p.g1] == mjGEOM_CAPSULE && m.geom_type[p.g2] == mjGEOM_BOX) {
+      capsule_boxes_.push_back({p.g1, p.g2, p.margin});
+    }
+  }
 }
 
 CollisionChecker::~CollisionChecker() { mj_deleteData(data_); }
@@ -32,11 +51,34 @@ void CollisionChecker::setConfiguration(const double* q) {
   mj_kinematics(&scene_->model(), data_);
 }
 
+double CollisionChecker::gap(const CapsuleBox& pair) const {
+  const mjModel& m = scene_->model();
+  const int c = pair.capsule, b = pair.box;
+  const Vec3 capsule = vec(data_->geom_xpos + 3 * c), box = vec(data_->geom_xpos + 3 * b);
+  // Farther apart than their bounding spheres reach: apart by more than the margin.
+  const double reach = m.geom_rbound[c] + m.geom_rbound[b] + pair.margin;
+  if (geometry::norm2(capsule - box) > reach * reach) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double* axis = data_->geom_xmat + 9 * c;
+  return geometry::capsuleBoxGap(capsule, {axis[2], axis[5], axis[8]}, m.geom_size[3 * c + 1],
+                                 m.geom_size[3 * c], box, data_->geom_xmat + 9 * b,
+                                 vec(m.geom_size + 3 * b));
+}
+
+bool CollisionChecker::exactContact(int limit) const {
+  for (const CapsuleBox& p : capsule_boxes_) {
+    if (geom_level_[p.capsule] > limit || geom_level_[p.box] > limit) continue;
+    if (gap(p) <= p.margin) return true;
+  }
+  return false;
+}
+
 bool CollisionChecker::isColliding(const double* q) {
   setConfiguration(q);
   mj_collision(&scene_->model(), data_);
   ++collision_checks_;
-  return data_->ncon > 0;
+  return data_->ncon > 0 || exactContact(kAllLevels);
 }
 
 bool CollisionChecker::isPrefixColliding(const double* q, std::size_t joints) {
@@ -51,7 +93,7 @@ bool CollisionChecker::isPrefixColliding(const double* q, std::size_t joints) {
     const mjContact& c = data_->contact[i];
     if (geom_level_[c.geom1] <= limit && geom_level_[c.geom2] <= limit) return true;
   }
-  return false;
+  return exactContact(limit);
 }
 
 std::array<double, 3> CollisionChecker::endEffector(const double* q) {
@@ -68,6 +110,19 @@ std::vector<Contact> CollisionChecker::contacts(const double* q) {
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     out.push_back({scene_->geomName(c.geom1), scene_->geomName(c.geom2), -c.dist});
+  }
+  for (const CapsuleBox& p : capsule_boxes_) {
+    const mjContact* begin = data_->contact;
+    const mjContact* end = begin + data_->ncon;
+    const bool reported = std::any_of(begin, end, [&](const mjContact& c) {
+      return (c.geom1 == p.capsule && c.geom2 == p.box) ||
+             (c.geom1 == p.box && c.geom2 == p.capsule);
+    });
+    if (reported) continue;
+    const double g = gap(p);
+    if (g <= p.margin) {
+      out.push_back({scene_->geomName(p.capsule), scene_->geomName(p.box), -g, true});
+    }
   }
   return out;
 }

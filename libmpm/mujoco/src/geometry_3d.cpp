@@ -81,6 +81,13 @@ double segmentBoxDistance2(Vec3 c, Vec3 h, Vec3 size) {
   return best;
 }
 
+double capsuleBoxGap(Vec3 c, Vec3 axis, double half, double radius, Vec3 box, const double* mat,
+                     Vec3 size) {
+  const Vec3 p = toFrame(mat, c - box);
+  const Vec3 h = half * toFrame(mat, axis);  // as MuJoCo: rotated, then scaled
+  return std::sqrt(segmentBoxDistance2(p, h, size)) - radius;
+}
+
 namespace {
 
 // How far the rectangle reaches along the unit direction (nx, ny) from its centre.

@@ -52,6 +52,13 @@ double segmentSegmentDistance2(Vec3 c1, Vec3 h1, Vec3 c2, Vec3 h2);
 /// each piece exactly gives the exact minimum.
 double segmentBoxDistance2(Vec3 c, Vec3 h, Vec3 size);
 
+/// The gap between a capsule (centre c, unit axis, half length, radius) and a box (centre,
+/// frame `mat`, half extents), in world coordinates: the distance from the capsule's axis
+/// to the box, less the radius. Negative in penetration, and then only down to -radius
+/// (where the axis meets the box): a sign and a lower bound on the depth.
+double capsuleBoxGap(Vec3 c, Vec3 axis, double half, double radius, Vec3 box, const double* mat,
+                     Vec3 size);
+
 /// A cheap lower bound for segmentBoxDistance2: the squared gap between the box and the
 /// segment's axis-aligned bounding box.
 inline double segmentBoxGap2(Vec3 c, Vec3 h, Vec3 size) {

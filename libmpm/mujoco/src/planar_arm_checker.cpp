@@ -857,7 +857,8 @@ contact::Verdict PlanarArmChecker::Model::test(Pose& pose, const Pair& pair) con
       v = contact::sphereBox(ca, a.size[0], cb, b.mat, vec(b.size), pair.tol);
       break;
     case Kind::kCapsuleBox:
-      v = contact::capsuleBox(ca, xa, a.size[1], a.size[0], cb, b.mat, vec(b.size), pair.tol);
+      v = contact::capsuleBoxGeometry(ca, xa, a.size[1], a.size[0], cb, b.mat, vec(b.size),
+                                      pair.tol);
       break;
     case Kind::kPlaneSphere:
       v = contact::planeSphere(ca, xa, cb, b.size[0], pair.tol);

@@ -377,6 +377,14 @@ Verdict capsuleBox(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 box, const
   return br.overflow() ? Verdict::kUnsure : verdict;
 }
 
+Verdict capsuleBoxGeometry(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 box,
+                           const double* mat, Vec3 size, const Tolerance& tol) {
+  const Vec3 pos = geometry::toFrame(mat, c1 - box);
+  const Vec3 h = half1 * geometry::toFrame(mat, axis1);
+  if (!geometry::segmentMeetsBox(pos, h, size, r1 + tol.band)) return Verdict::kSeparate;
+  return fromGap(std::sqrt(geometry::segmentBoxDistance2(pos, h, size)) - r1, tol);
+}
+
 double convexBand(double mpr_tolerance, double inradius_sum) {
   // Twice each bound: libccd's own roundings (~1e-16 of the extent) are far below either.
   const double discovery = std::sqrt(std::numeric_limits<double>::epsilon()) / inradius_sum;

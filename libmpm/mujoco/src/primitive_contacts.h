@@ -73,6 +73,11 @@ Verdict capsuleCapsule(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 c2, Ve
 Verdict sphereBox(Vec3 c1, double r1, Vec3 box, const double* mat, Vec3 size, const Tolerance& tol);
 Verdict capsuleBox(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 box, const double* mat,
                    Vec3 size, const Tolerance& tol);
+/// The checkers' condition for a capsule and a box (collision_checker.h): MuJoCo's contact
+/// or the exact geometry's (geometry::capsuleBoxGap() <= 0), which is the geometry's, as
+/// every sphere mjc_CapsuleBox tests is centred on the capsule's axis.
+Verdict capsuleBoxGeometry(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 box,
+                           const double* mat, Vec3 size, const Tolerance& tol);
 /// The band a pair MuJoCo collides through libccd needs (see above): `inradius_sum` is the
 /// sum of the radii of the largest balls inside the two geoms.
 double convexBand(double mpr_tolerance, double inradius_sum);

@@ -6,8 +6,9 @@
 // conaffinity, same weld body, parent-child, <exclude>, <pair>, the collision mode). A
 // query then runs planar forward kinematics (every hinge turns about world z) and, for each
 // pair, MuJoCo's bounding-sphere filter and the contact condition of MuJoCo's own pair
-// function (see primitive_contacts.h), MuJoCo's answer even where it differs from the
-// geometry (mjc_CapsuleBox misses some capsules that pass through a box). Most pairs are
+// function (see primitive_contacts.h); for a capsule and a box, CollisionChecker's
+// condition, the exact geometry's (mjc_CapsuleBox misses some capsules that pass through a
+// box, and CollisionChecker adds what it misses; collision_checker.h). Most pairs are
 // decided before either: every such function answers "no contact" for geoms farther apart
 // than the band, and so are any two whose boxes in the plane are. Consecutive lattice
 // queries repeat joint values bit for bit, so a query recomputes only the bodies whose
