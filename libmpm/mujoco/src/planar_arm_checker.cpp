@@ -233,7 +233,8 @@ struct PlanarArmChecker::Model {
   // Builds the model, using `d` (the scene's data, any state); false (and why) if the
   // scene does not fit.
   bool build(const Scene& scene, mjData* d, std::string* why);
-  // MuJoCo's answer for one pair at a pose, as far as rounding lets us tell.
+  // CollisionChecker's answer for one pair at a pose (MuJoCo's; for a capsule and a box,
+  // the geometry's), as far as rounding lets us tell.
   contact::Verdict test(Pose& pose, const Pair& pair) const;
   // An xy box holding the geom with centre c and z axis `axis`.
   static geometry::PlanarBounds boundsAt(const Geom& g, Vec3 c, Vec3 axis);
@@ -651,7 +652,6 @@ PlanarArmChecker::PlanarArmChecker(std::shared_ptr<const Scene> scene) : scene_(
   pose_->joint_q.resize(dof());
   pose_->last_radians.resize(dof());
   model_ = std::move(model);
-  calibrate(data.get());
 
   // Pairs that no joint moves keep one distance: measure it once.
   std::vector<double> q0(dof(), 0.0);
@@ -661,34 +661,6 @@ PlanarArmChecker::PlanarArmChecker(std::shared_ptr<const Scene> scene) : scene_(
     if (p.joints == 0) constant = std::min(constant, model_->distance(*pose_, p) - p.tol.band);
   }
   constant_clear_ = constant > 0.0;  // false for NaN
-}
-
-// How far our kinematics is from MuJoCo's, measured on a fixed set of configurations:
-// the tie-breaking tolerance of the box test needs it (see primitive_contacts.cpp).
-void PlanarArmChecker::calibrate(mjData* data) {
-  const mjModel* m = &scene_->model();
-  double error = 0.0;
-  std::vector<double> q(dof());
-  for (int k = 0; k < 64; ++k) {
-    for (std::size_t j = 0; j < q.size(); ++j) {
-      q[j] = 3.0 * std::sin(1.7 * k + 2.3 * static_cast<double>(j) + 0.5);
-      data->qpos[scene_->joints()[j].qpos_address] = q[j];
-    }
-    mj_kinematics(m, data);
-    computePoses(q.data());
-    for (std::size_t g = 0; g < model_->geoms.size(); ++g) {
-      const int id = model_->geoms[g].id;
-      const double* mat = data->geom_xmat + 9 * id;
-      const Vec3 center = pose_->geoms[g].center - vec(data->geom_xpos + 3 * id);
-      const Vec3 axis = pose_->geoms[g].axis - Vec3{mat[2], mat[5], mat[8]};
-      for (int c = 0; c < 3; ++c) {
-        error = std::max({error, std::abs(center[c]), model_->tol.scale * std::abs(axis[c])});
-      }
-    }
-  }
-  // Twice what was seen, and no less than a few roundings at the model's scale.
-  const double coord = std::max(2.0 * error, 1e-15 * model_->tol.scale);
-  for (Model::Pair& p : model_->pairs) p.tol.coord = coord;
 }
 
 PlanarArmChecker::~PlanarArmChecker() = default;
@@ -857,8 +829,7 @@ contact::Verdict PlanarArmChecker::Model::test(Pose& pose, const Pair& pair) con
       v = contact::sphereBox(ca, a.size[0], cb, b.mat, vec(b.size), pair.tol);
       break;
     case Kind::kCapsuleBox:
-      v = contact::capsuleBoxGeometry(ca, xa, a.size[1], a.size[0], cb, b.mat, vec(b.size),
-                                      pair.tol);
+      v = contact::capsuleBox(ca, xa, a.size[1], a.size[0], cb, b.mat, vec(b.size), pair.tol);
       break;
     case Kind::kPlaneSphere:
       v = contact::planeSphere(ca, xa, cb, b.size[0], pair.tol);

@@ -1,14 +1,19 @@
 #pragma once
 // The contact conditions of MuJoCo 2.2.2's analytic pair functions (mjc_SphereSphere,
 // mjc_SphereCapsule, mjc_CapsuleCapsule, mjc_PlaneSphere, mjc_PlaneCapsule in
-// engine_collision_primitive.c; mjc_SphereBox, mjc_CapsuleBox in engine_collision_box.c),
-// re-derived for margin 0: whether the function would return a contact for two geoms. Each
-// follows MuJoCo's own construction of the points it tests (not the exact geometric
-// distance), since that is what decides its answer: e.g. mjc_CapsuleBox tests spheres at
-// one or two points it picks on the capsule's axis, and mjc_CapsuleCapsule switches to an
-// endpoint scheme for nearly parallel axes.
+// engine_collision_primitive.c; mjc_SphereBox in engine_collision_box.c), re-derived for
+// margin 0: whether the function would return a contact for two geoms. Each follows
+// MuJoCo's own construction of the points it tests (not the exact geometric distance),
+// since that is what decides its answer: e.g. mjc_CapsuleCapsule switches to an endpoint
+// scheme for nearly parallel axes.
 //
-// Cylinders are the exception: MuJoCo 2.2.2 collides them with spheres, capsules, boxes
+// Capsules against boxes are the checkers' own condition, not mjc_CapsuleBox's: that
+// function misses some capsules that cross a box with both ends outside, and both checkers
+// add the exact geometry's contacts to MuJoCo's (collision_checker.h). Every sphere
+// mjc_CapsuleBox tests is centred on the capsule's axis, so its contacts are among the
+// geometry's, and the condition is the geometry's: no need to follow MuJoCo's procedure.
+//
+// Cylinders are another exception: MuJoCo 2.2.2 collides them with spheres, capsules, boxes
 // and cylinders through mjc_Convex, libccd's MPR (engine_collision_convex.c), whose answer
 // is the geometry's except near touching. Its portal refinement stops, reporting no
 // contact, once the support point in the portal's direction gains less than
@@ -41,7 +46,6 @@ enum class Verdict : std::uint8_t { kSeparate, kTouch, kUnsure };
 struct Tolerance {
   double band = 0.0;   ///< distance: answers nearer than this to MuJoCo's boundary are unsure
   double scale = 1.0;  ///< the model's length scale, for relative comparisons
-  double coord = 0.0;  ///< bound on how far our positions and axes are from MuJoCo's
 };
 
 /// MuJoCo reports a contact when its contact distance (`gap`, negative in penetration) is
@@ -71,13 +75,10 @@ Verdict sphereCapsule(Vec3 c1, double r1, Vec3 c2, Vec3 axis2, double half2, dou
 Verdict capsuleCapsule(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 c2, Vec3 axis2,
                        double half2, double r2, const Tolerance& tol);
 Verdict sphereBox(Vec3 c1, double r1, Vec3 box, const double* mat, Vec3 size, const Tolerance& tol);
+/// The checkers' condition for a capsule and a box (see above): MuJoCo's contact or the
+/// exact geometry's, that is the geometry's, geometry::capsuleBoxGap() <= 0.
 Verdict capsuleBox(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 box, const double* mat,
                    Vec3 size, const Tolerance& tol);
-/// The checkers' condition for a capsule and a box (collision_checker.h): MuJoCo's contact
-/// or the exact geometry's (geometry::capsuleBoxGap() <= 0), which is the geometry's, as
-/// every sphere mjc_CapsuleBox tests is centred on the capsule's axis.
-Verdict capsuleBoxGeometry(Vec3 c1, Vec3 axis1, double half1, double r1, Vec3 box,
-                           const double* mat, Vec3 size, const Tolerance& tol);
 /// The band a pair MuJoCo collides through libccd needs (see above): `inradius_sum` is the
 /// sum of the radii of the largest balls inside the two geoms.
 double convexBand(double mpr_tolerance, double inradius_sum);

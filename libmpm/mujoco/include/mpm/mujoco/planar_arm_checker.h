@@ -104,7 +104,6 @@ class PlanarArmChecker : public ArmChecker {
  private:
   struct Model;
   struct Pose;
-  void calibrate(mjData* data);
   // The frames at q of the moving bodies that none of the `skipped` joints moves; a body's
   // geoms placed in its frame; all of both.
   void computeFrames(const double* q, std::uint32_t skipped);
