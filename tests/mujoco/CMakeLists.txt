@@ -1,6 +1,7 @@
 add_executable(mujoco_tests
   checker_pool_test.cpp
   collision_checker_test.cpp
+  collision_pairs_test.cpp
   geometric_truth_test.cpp
   geometry_3d_test.cpp
   planar_arm_checker_test.cpp

@@ -6,6 +6,7 @@
 
 #include "mjcf.h"
 #include "mujoco_fixture.h"
+#include "raw_mujoco.h"
 
 namespace mpm::mujoco {
 namespace {
@@ -38,11 +39,37 @@ TEST_F(PlanReplayTest, FindsTheContactBetweenLatticeSteps) {
     EXPECT_EQ(c.contact.geom1, "link2_geom");
     EXPECT_EQ(c.contact.geom2, "plate");
     EXPECT_GE(c.contact.depth, 0.0);
+    EXPECT_FALSE(c.contact.exact);  // MuJoCo sees the plate
   }
   // Half way through the move the link runs through the plate's middle.
   bool middle = false;
   for (const ReplayContact& c : report.contacts) middle |= c.substep == 32;
   EXPECT_TRUE(middle);
+}
+
+// Link 2 swept through the `table` map's table, both ends outside it all the way (joint 1
+// from -0.2 to 0.2 rad, the arm straight): raw MuJoCo 2.2.2 misses every configuration, the
+// replay reports each, found by the exact test, at the depth of the radius.
+TEST_F(PlanReplayTest, ReportsTheCapsulesThroughABoxThatMujocoMisses) {
+  const auto scene = Scene::load(
+      SceneSource::fromString(test::planarArm(2, 1.0, test::box("table", 1.35, 0.0, 0.2, 0.8))));
+  CollisionChecker checker(scene);
+  test::RawMujoco raw(scene);
+  const std::vector<std::vector<double>> path = {{-0.2, 0.0}, {0.2, 0.0}};
+  const ReplayReport report = replayPlan(checker, path, 8);
+  ASSERT_EQ(report.configurations, 9u);
+  ASSERT_EQ(report.contacts.size(), 9u);
+  for (std::size_t i = 0; i < report.contacts.size(); ++i) {
+    const ReplayContact& c = report.contacts[i];
+    EXPECT_EQ(c.step, i < 8 ? 0u : 1u);
+    EXPECT_EQ(c.substep, i < 8 ? static_cast<int>(i) : 0);
+    EXPECT_EQ(c.contact.geom1, "link2_geom");
+    EXPECT_EQ(c.contact.geom2, "table");
+    EXPECT_EQ(c.contact.depth, 0.05);
+    EXPECT_TRUE(c.contact.exact);
+    const double q[2] = {-0.2 + 0.05 * static_cast<double>(i), 0.0};
+    EXPECT_FALSE(raw.isColliding(q)) << q[0];
+  }
 }
 
 TEST_F(PlanReplayTest, CleanPathAndTheShortWayRound) {
