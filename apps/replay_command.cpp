@@ -1,5 +1,6 @@
 // mpm replay: the source paper's simulator check of a plan, headless: drive the arm along
-// the plan at K sub-steps per step in MuJoCo and report every contact.
+// the plan at K sub-steps per step in MuJoCo and report every contact (CollisionChecker's:
+// MuJoCo's and those of the exact capsule-box test).
 #include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -24,7 +25,9 @@ const char kUsage[] =
     "usage: mpm replay [scene options] --path PLAN.json [--substeps K] [--json]\n"
     "Drives the arm along a plan that `mpm plan --path-out` wrote, at K configurations per\n"
     "step (joint angles set, MuJoCo kinematics and collision detection, no dynamics), and\n"
-    "reports every contact: step, sub-step, the two geoms, the penetration depth.\n"
+    "reports every contact: step, sub-step, the two geoms, the penetration depth. A capsule\n"
+    "crossing a box is a contact too where MuJoCo 2.2.2 misses it (found by mpm's exact\n"
+    "capsule-box test, and marked so).\n"
     "Exit code 0: no contact; 1: contacts; 9: a file is missing or invalid; 2: usage.\n"
     "Give the scene options the plan was made with.\n\n"
     "  --substeps K   configurations checked per step (default 64)\n"
@@ -59,7 +62,8 @@ int replay(const std::vector<std::string>& argv) {
                           {"substep", c.substep},
                           {"geom1", c.contact.geom1},
                           {"geom2", c.contact.geom2},
-                          {"depth", c.contact.depth}});
+                          {"depth", c.contact.depth},
+                          {"exact", c.contact.exact}});
     }
     nlohmann::ordered_json j = {{"clean", report.clean()},
                                 {"plan", plan.name},
@@ -76,7 +80,7 @@ int replay(const std::vector<std::string>& argv) {
       const auto& c = report.contacts[i];
       std::cout << "contact at step " << c.step << " sub-step " << c.substep << ": "
                 << c.contact.geom1 << " - " << c.contact.geom2 << ", depth " << c.contact.depth
-                << " m\n";
+                << " m" << (c.contact.exact ? " (exact capsule-box test)" : "") << "\n";
       if (i == 0 || c.step != report.contacts[i - 1].step ||
           c.substep != report.contacts[i - 1].substep) {
         ++touching;

@@ -56,6 +56,7 @@ TEST_F(ReplayCommand, FindsTheContactOfAPlanCheckedOncePerMove) {
     EXPECT_EQ(c["step"], 0);
     EXPECT_TRUE(c["geom1"] == "plate" || c["geom2"] == "plate") << c;
     EXPECT_GE(c["depth"].get<double>(), 0.0);
+    EXPECT_EQ(c["exact"], false);  // MuJoCo's
   }
 }
 
@@ -65,6 +66,43 @@ TEST_F(ReplayCommand, APlanCheckedEightTimesPerMoveIsClean) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("clean: no contact in "), std::string::npos) << r.out;
   EXPECT_TRUE(r.err.empty()) << r.err;  // the plan's scene is this one: no note
+}
+
+// Link 2 swept through a table with both ends outside (joint 1 from -8 to 8 units of 256,
+// the arm straight), where MuJoCo 2.2.2 reports no contact: every configuration has one,
+// found by the exact capsule-box test, and the report says so.
+class ReplayThroughATable : public SceneFileTest {
+ protected:
+  ReplayThroughATable()
+      : SceneFileTest("<geom name=\"table\" type=\"box\" size=\"0.2 0.8 0.3\" pos=\"1.35 0 0\"/>") {
+  }
+};
+
+TEST_F(ReplayThroughATable, ReportsWhatOnlyTheExactTestFinds) {
+  const std::string plan = file("through.json");
+  std::ofstream(plan) << R"({"status": "solved", "cost": 16,
+    "path": [[-0.19634954084936207, 0], [0.19634954084936207, 0]],
+    "path_units": [[-8, 0], [8, 0]], "request": {"scene": ")"
+                      << scene_ << R"(", "units": 256, "start_units": [-8, 0],
+    "goal_units": [8, 0]}})";
+  auto r = runMpm("replay --scene " + scene_ + " --path " + plan + " --substeps 8");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("contact at step 0 sub-step 4: link2_geom - table, depth 0.05 m (exact "
+                       "capsule-box test)\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("collides: 9 contacts in 9 of 9 configurations"), std::string::npos)
+      << r.out;
+  r = runMpm("replay --scene " + scene_ + " --path " + plan + " --substeps 8 --json");
+  EXPECT_EQ(r.exit_code, 1);
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["contacts"].size(), 9u);
+  for (const auto& c : j["contacts"]) {
+    EXPECT_EQ(c["geom1"], "link2_geom");
+    EXPECT_EQ(c["geom2"], "table");
+    EXPECT_EQ(c["depth"], 0.05);
+    EXPECT_EQ(c["exact"], true);
+  }
 }
 
 TEST_F(ReplayCommand, InputErrorsHaveTheirOwnCode) {
