@@ -1,8 +1,8 @@
 #pragma once
 // MuJoCo collision checking as an OMPL StateValidityChecker: a state is valid iff the arm
 // in that configuration has no contact (the foundation's mj_kinematics + mj_collision
-// check). Bounds are the state space's business (SpaceInformation::satisfiesBounds), as for
-// every OMPL validity checker.
+// check, with CollisionChecker's exact capsule-box test). Bounds are the state space's
+// business (SpaceInformation::satisfiesBounds), as for every OMPL validity checker.
 
 #include <memory>
 

@@ -1,10 +1,11 @@
 #pragma once
 // The source paper's simulator check of a plan, without a window: drive the arm along the
 // path at K sub-steps per step (far finer than any planning resolution) and collect every
-// contact MuJoCo reports. Kinematic: qpos is set and mj_kinematics + mj_collision run at each
-// sub-step (CollisionChecker::contacts); no dynamics, so the arm goes exactly where the plan
-// says. This is how plans checked at 1 or 2 configurations per move are shown to graze
-// obstacles that those checked at 8 miss.
+// contact CollisionChecker reports (MuJoCo's, and the capsules through boxes that MuJoCo
+// 2.2.2 misses, found by its exact test). Kinematic: qpos is set and mj_kinematics +
+// mj_collision run at each sub-step (CollisionChecker::contacts); no dynamics, so the arm
+// goes exactly where the plan says. This is how plans checked at 1 or 2 configurations per
+// move are shown to graze obstacles that those checked at 8 miss.
 
 #include <cstddef>
 #include <cstdint>
