@@ -32,11 +32,23 @@ std::vector<std::string> knownPlanners() {
 class KnownPlannersTest : public test::BridgeTest,
                           public ::testing::WithParamInterface<std::string> {};
 
+// OMPL 1.5.2's BIT* segfaults in publishSolution (bestPathFromGoalToStart) when it stops
+// at some points of its search (docs/RESULTS.md, experiment 6): with this task and seed,
+// after 800-1825 or 2450-3200 evaluations of its termination condition, not after 1850-2425
+// or 4000 and more, so whether 0.2 s of solving crashes depends on the machine's speed. Its
+// graph pruning is what crashes (OMPL's issue 949; the fix, pull request 1070, came after
+// 1.5.2): without it, none of those stops does. Off here, since this test is about the
+// joint space, not about OMPL's bug; `mpm bench` keeps OMPL's defaults.
+std::string withoutKnownCrash(const std::string& spec) {
+  return spec == "bitstar" ? "bitstar:use_graph_pruning=0" : spec;
+}
+
 TEST_P(KnownPlannersTest, SetsUpAndSolvesOnTheJointSpace) {
   const auto si = makeSpaceInformation(defaultScene());
   og::SimpleSetup ss(si);
   ss.setStartAndGoalStates(state(si, test::kStart), state(si, test::kCfgGoal));
-  ss.setPlanner(apps::makePlanner(apps::parsePlannerList(GetParam()).front(), si));
+  ss.setPlanner(
+      apps::makePlanner(apps::parsePlannerList(withoutKnownCrash(GetParam())).front(), si));
   ASSERT_NO_THROW(ss.setup());
   // Whether it solves in this time is the planner's business; that it runs is ours.
   ob::PlannerStatus status;
