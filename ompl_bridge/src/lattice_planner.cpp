@@ -189,7 +189,7 @@ void LatticePlanner::clear() {
   exact_start_ = exact_goal_ = nullptr;
   lattice_.reset();
   has_run_ = false;
-  parents_.clear();
+  tree_edges_.clear();
   path_keys_.clear();
   has_start_key_ = false;
   status_ = SearchStatus::kNoPath;
@@ -397,7 +397,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   start_key_ = problem.startKey(start_config);
   has_start_key_ = true;
   const SearchResult result = bestFirstSearch(recorder, start_key_, options);
-  parents_ = recorder.takeParents();
+  tree_edges_ = recorder.takeTreeEdges();
   path_keys_ = result.path;
   status_ = result.status;
   stats_ = result.stats;
@@ -502,7 +502,11 @@ void LatticePlanner::getPlannerData(ob::PlannerData& data) const {
   };
 
   if (export_tree_) {
-    for (const auto& [child, parent] : parents_) data.addEdge(vertexOf(parent), vertexOf(child));
+    // A child's last recorded edge names its parent.
+    std::unordered_map<StateKey, StateKey> parent_of;
+    parent_of.reserve(tree_edges_.size());
+    for (const auto& [child, parent] : tree_edges_) parent_of[child] = parent;
+    for (const auto& [child, parent] : parent_of) data.addEdge(vertexOf(parent), vertexOf(child));
   } else {
     for (std::size_t k = 1; k < path_keys_.size(); ++k) {
       data.addEdge(vertexOf(path_keys_[k - 1]), vertexOf(path_keys_[k]));

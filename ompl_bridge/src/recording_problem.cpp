@@ -1,5 +1,7 @@
 #include "recording_problem.h"
 
+#include <algorithm>
+
 namespace mpm::bridge {
 
 RecordingProblem::RecordingProblem(SearchProblem& inner, bool record_tree,
@@ -25,7 +27,7 @@ void RecordingProblem::successors(StateKey state, std::vector<Successor>& out) {
 bool RecordingProblem::isEdgeValid(StateKey from, StateKey to) {
   edge_evaluations_.fetch_add(1, std::memory_order_relaxed);
   const bool valid = inner_.isEdgeValid(from, to);
-  if (valid && record_tree_) parents_[to] = from;
+  if (valid && record_tree_) edges_.emplace_back(to, from);
   return valid;
 }
 
@@ -38,20 +40,20 @@ double RecordingProblem::heuristic(StateKey state) {
 }
 
 namespace {
-// One heap node per entry (next pointer, key, parent) and one bucket pointer each.
-constexpr std::size_t kNode = sizeof(void*) + 2 * sizeof(StateKey);
 // More successors than one expansion of any lattice has (2 per joint, at most 16 joints).
 constexpr std::size_t kMaxSuccessors = 32;
 }  // namespace
 
 std::size_t RecordingProblem::memoryBytes() const {
-  return inner_.memoryBytes() + parents_.size() * kNode + parents_.bucket_count() * sizeof(void*);
+  return inner_.memoryBytes() + edges_.capacity() * sizeof(TreeEdges::value_type);
 }
 
 std::size_t RecordingProblem::memoryGrowthBound() const {
-  // New nodes, and a rehash that doubles the buckets.
+  // A doubling of the edge buffer holds the old and the new one at once.
   const std::size_t tree =
-      record_tree_ ? kMaxSuccessors * kNode + parents_.bucket_count() * sizeof(void*) : 0;
+      record_tree_ && edges_.size() + kMaxSuccessors > edges_.capacity()
+          ? 2 * std::max(edges_.capacity(), kMaxSuccessors) * sizeof(TreeEdges::value_type)
+          : 0;
   return inner_.memoryGrowthBound() + tree;
 }
 

@@ -7,14 +7,18 @@
 // The tree: bestFirstSearch checks an edge from -> to right before it makes `from` the
 // parent of `to` (eager: when the edge improves g(to); lazy: when `to` is closed through
 // it), and never otherwise, so the last valid isEdgeValid(from, to) names to's parent.
-// A test checks the recorded tree against the path the search returns.
+// A test checks the recorded tree against the path the search returns. The edges are
+// appended to a flat vector, not kept in a map: a node-based map of millions of entries
+// re-hashed for 0.1 s at a time inside the search, where no deadline can interrupt it,
+// and its growth is now the kind the search predicts (a doubling buffer).
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
+#include "mpm/search/large_page_allocator.h"
 #include "mpm/search/search_problem.h"
 
 namespace mpm::bridge {
@@ -35,10 +39,13 @@ class RecordingProblem : public SearchProblem {
   std::size_t memoryBytes() const override;
   std::size_t memoryGrowthBound() const override;
 
-  /// child -> parent for every state the search reached through an edge.
-  const std::unordered_map<StateKey, StateKey>& parents() const { return parents_; }
+  using TreeEdges =
+      std::vector<std::pair<StateKey, StateKey>, LargePageAllocator<std::pair<StateKey, StateKey>>>;
+  /// (child, parent) for every valid edge checked, in order: a child's last one names its
+  /// parent.
+  const TreeEdges& treeEdges() const { return edges_; }
   /// Moves the recorded tree out (the problem is done with it).
-  std::unordered_map<StateKey, StateKey> takeParents() { return std::move(parents_); }
+  TreeEdges takeTreeEdges() { return std::move(edges_); }
 
  private:
   SearchProblem& inner_;
@@ -47,7 +54,7 @@ class RecordingProblem : public SearchProblem {
   std::atomic<std::uint64_t>& edge_evaluations_;
   std::function<bool(StateKey)> is_goal_;
   std::function<double(StateKey)> heuristic_;
-  std::unordered_map<StateKey, StateKey> parents_;
+  TreeEdges edges_;
 };
 
 }  // namespace mpm::bridge

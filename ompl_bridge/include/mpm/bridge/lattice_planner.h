@@ -41,6 +41,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/Planner.h>
@@ -48,6 +49,7 @@
 #include "mpm/lattice/cost_model.h"
 #include "mpm/lattice/lattice.h"
 #include "mpm/lattice/path_shortcut.h"
+#include "mpm/search/large_page_allocator.h"
 #include "mpm/search/search_result.h"
 
 namespace mpm::bridge {
@@ -149,9 +151,12 @@ class LatticePlanner : public ompl::base::Planner {
   double search_cost_ = 0.0;
   std::string message_;
   std::unique_ptr<Lattice> lattice_;
-  std::unordered_map<StateKey, StateKey> parents_;  ///< search tree, child -> parent
-  std::vector<StateKey> path_keys_;                 ///< the solution, after the shortcut
-  StateKey goal_key_ = 0;                           ///< where the search's path ends, in its tree
+  /// The search tree as recorded: (child, parent) for every valid edge the search checked,
+  /// in order, the last one of a child naming its parent (see recording_problem.h).
+  std::vector<std::pair<StateKey, StateKey>, LargePageAllocator<std::pair<StateKey, StateKey>>>
+      tree_edges_;
+  std::vector<StateKey> path_keys_;  ///< the solution, after the shortcut
+  StateKey goal_key_ = 0;            ///< where the search's path ends, in its tree
   StateKey start_key_ = 0;
   bool has_start_key_ = false;
   /// The exact start and goal states when they are off the lattice (joined by a motion; the
