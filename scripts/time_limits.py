@@ -12,6 +12,7 @@ planner:
 
 Prints a Markdown table of the median and largest overrun per planner, command and limit.
 Usage: scripts/time_limits.py [--build build] [--runs 5] [--limits 0.2,1,10] [--tasks 18,19]
+                              [--commands plan,bench]
 """
 import argparse
 import json
@@ -52,6 +53,7 @@ def main():
     p.add_argument("--runs", type=int, default=5)
     p.add_argument("--limits", default="0.2,1,10")
     p.add_argument("--tasks", default="18,19")
+    p.add_argument("--commands", default="plan,bench", help="plan, bench or both")
     args = p.parse_args()
     mpm = os.path.join(REPO, args.build, "bin", "mpm")
     task_set = json.load(open(TASK_SET))
@@ -68,15 +70,20 @@ def main():
         plan = [mpm, "plan", "--scene", scene, "--units", str(units), "--json",
                 "--start", radians(units, task["start"]), "--goal", radians(units, task["goal"])]
         for label, (plan_args, bench_name) in PLANNERS.items():
-            base = statistics.median(wall(plan + plan_args + ["--time-limit", "0"])[0]
-                                     for _ in range(args.runs))
+            commands = args.commands.split(",")
+            if "plan" in commands:
+                base = statistics.median(wall(plan + plan_args + ["--time-limit", "0"])[0]
+                                         for _ in range(args.runs))
             for limit in limits:
-                runs = [wall(plan + plan_args + ["--time-limit", str(limit)])
-                        for _ in range(args.runs)]
-                over = [1000 * (t - base - limit) for t, _ in runs]
-                print("| %d | %s | plan | %g | %d | %s | %.0f | %.0f |" % (
-                    index, label, limit, args.runs, "/".join(sorted({s for _, s in runs})),
-                    statistics.median(over), max(over)))
+                if "plan" in commands:
+                    runs = [wall(plan + plan_args + ["--time-limit", str(limit)])
+                            for _ in range(args.runs)]
+                    over = [1000 * (t - base - limit) for t, _ in runs]
+                    print("| %d | %s | plan | %g | %d | %s | %.0f | %.0f |" % (
+                        index, label, limit, args.runs, "/".join(sorted({s for _, s in runs})),
+                        statistics.median(over), max(over)), flush=True)
+                if "bench" not in commands:
+                    continue
                 with tempfile.TemporaryDirectory() as out:
                     subprocess.run([mpm, "bench", "--tasks", TASK_SET, "--shard",
                                     "%d/%d" % (index, len(task_set["tasks"])), "--planners",
@@ -87,7 +94,8 @@ def main():
                     times = real_times(logs[0])
                 over = [1000 * (t - limit) for t in times]
                 print("| %d | %s | bench | %g | %d | time REAL | %.0f | %.0f |" % (
-                    index, label, limit, len(times), statistics.median(over), max(over)))
+                    index, label, limit, len(times), statistics.median(over), max(over)),
+                      flush=True)
     with open("/proc/loadavg") as f:
         print("load after: %s" % " ".join(f.read().split()[:3]))
 
