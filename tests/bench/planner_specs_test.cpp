@@ -57,18 +57,12 @@ TEST_P(KnownPlannersTest, SetsUpAndSolvesOnTheJointSpace) {
   EXPECT_NE(status, ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
   EXPECT_NE(status, ob::PlannerStatus::INVALID_START);
   EXPECT_NE(status, ob::PlannerStatus::INVALID_GOAL);
+  ss.clear();  // as Benchmark does after every run
 }
 
-INSTANTIATE_TEST_SUITE_P(Bench, KnownPlannersTest, ::testing::ValuesIn([] {
-                           // LazyPRM* leaks states inside OMPL 1.5.2 on every solve
-                           // (docs/RELIABILITY.md), which LeakSanitizer would report under the asan
-                           // preset; it is left out.
-                           std::vector<std::string> names;
-                           for (const std::string& name : knownPlanners()) {
-                             if (name != "lazyprmstar") names.push_back(name);
-                           }
-                           return names;
-                         }()),
+// Every planner, LazyPRM and LazyPRM* included: they free the states of a query only in
+// clear(), which the test calls as Benchmark does (without it LeakSanitizer reports them).
+INSTANTIATE_TEST_SUITE_P(Bench, KnownPlannersTest, ::testing::ValuesIn(knownPlanners()),
                          [](const ::testing::TestParamInfo<std::string>& p) {
                            std::string id;
                            for (char c : p.param)
