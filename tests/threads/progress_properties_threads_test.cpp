@@ -74,9 +74,9 @@ TEST_P(ProgressPropertiesTest, CanBeReadWhileThePlannerSolves) {
 // (bestPathFromGoalToStart) within 1 to 40 one-second solves of this task whenever a second
 // thread reads any of its properties, even a plain counter, and never in 60 solves without
 // one: a fault of its own, which no choice of properties avoids (docs/RELIABILITY.md). Not
-// LazyPRM*: OMPL 1.5.2's leaks about a hundred states per solve (LeakSanitizer, in
-// StateSpace::cloneState), which fails the asan preset whatever its progress does; its
-// properties are PRM's, which prm and prmstar cover.
+// LazyPRM*: it frees a query's states only in clear() (LeakSanitizer reports them if a test
+// ends without it; bench_tests runs it with clear()); its properties are PRM's, which prm
+// and prmstar cover.
 INSTANTIATE_TEST_SUITE_P(Planners, ProgressPropertiesTest,
                          ::testing::Values("rrtstar", "informedrrtstar", "prm", "prmstar",
                                            "lattice-astar"),
