@@ -390,8 +390,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   // deadline, which it keeps across large reallocations too.
   options.stop = [&ptc] { return ptc(); };
   if (time_limit_ > 0.0) {
-    options.deadline = begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                   std::chrono::duration<double>(time_limit_));
+    options.deadline = deadlineIn(time_limit_, begin);
   }
 
   start_key_ = problem.startKey(start_config);

@@ -61,16 +61,20 @@ void validateOptions(const SearchOptions& options) {
   }
 }
 
+/// The options' deadline read every kStopPollInterval calls; empty without one.
+std::function<bool()> pollDeadline(const SearchOptions& options) {
+  if (!options.deadline) return {};
+  return pollEvery(kStopPollInterval, [d = *options.deadline] { return Clock::now() >= d; });
+}
+
 /// One run of the search; the object only exists to keep the hot loop's state in members
 /// instead of a dozen parameters.
 class Search {
  public:
   Search(SearchProblem& problem, const SearchOptions& options)
       : problem_(problem), options_(options), table_(kInitialStates, problem.keyBound()) {
-    if (options.deadline) {
-      past_deadline_ =
-          pollEvery(kStopPollInterval, [d = *options.deadline] { return Clock::now() >= d; });
-    }  // (kept apart from options.stop, which is asked at every expansion)
+    // Kept apart from options.stop, which is asked at every expansion.
+    past_deadline_ = pollDeadline(options);
     open_.reserve(kInitialStates);
     successors_.reserve(64);
     successor_nodes_.reserve(64);
@@ -318,16 +322,13 @@ std::function<bool()> pollEvery(unsigned interval, std::function<bool()> stop) {
   };
 }
 
-std::chrono::steady_clock::time_point deadlineIn(double seconds) {
-  return Clock::now() +
-         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+std::chrono::steady_clock::time_point deadlineIn(double seconds,
+                                                 std::chrono::steady_clock::time_point from) {
+  return from + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
 std::function<bool()> stopOrDeadline(const SearchOptions& options) {
-  std::function<bool()> past;
-  if (options.deadline) {
-    past = pollEvery(kStopPollInterval, [d = *options.deadline] { return Clock::now() >= d; });
-  }
+  std::function<bool()> past = pollDeadline(options);
   return [stop = options.stop, past]() mutable { return (stop && stop()) || (past && past()); };
 }
 

@@ -51,8 +51,9 @@ struct SearchOptions {
   std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
-/// The deadline `seconds` from now (steady clock).
-std::chrono::steady_clock::time_point deadlineIn(double seconds);
+/// The deadline `seconds` after `from` (steady clock; now by default).
+std::chrono::steady_clock::time_point deadlineIn(
+    double seconds, std::chrono::steady_clock::time_point from = std::chrono::steady_clock::now());
 
 /// The options' stop callback and deadline as one callback (the deadline polled every
 /// kStopPollInterval calls), for work after the search under the same limits.
