@@ -40,7 +40,7 @@ double RecordingProblem::heuristic(StateKey state) {
 }
 
 namespace {
-// More successors than one expansion of any lattice has (2 per joint, at most 16 joints).
+// More successors than one expansion of any lattice has (2 per joint, at most 15 joints).
 constexpr std::size_t kMaxSuccessors = 32;
 }  // namespace
 

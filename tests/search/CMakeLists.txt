@@ -1,5 +1,6 @@
 add_executable(search_tests
   best_first_search_test.cpp
+  chunked_vector_test.cpp
   open_list_test.cpp
   state_table_test.cpp)
 # The open list and the state table are private to mpm::search; their tests reach into its

@@ -359,10 +359,18 @@ void expectConsistentStats(const CountingProblem& problem, const SearchResult& r
     checks += static_cast<std::uint64_t>(calls);
   }
   EXPECT_EQ(checks, s.edge_evaluations);
-  // h is cached: asked at most once per state, however often the state is pushed.
-  for (const auto& [state, calls] : problem.heuristic_calls) {
-    EXPECT_EQ(calls, 1) << "h of state " << state << " computed twice";
+  // h is asked once per push (the start's and each candidate's), and otherwise only of a
+  // listed successor that was not closed, at most once per listing.
+  std::uint64_t h_calls = 0;
+  for (const auto& [state, calls] : problem.heuristic_calls) h_calls += calls;
+  std::uint64_t listed = 0;
+  for (const auto& [state, calls] : problem.successor_calls) {
+    std::vector<Successor> out;
+    problem.listSuccessors(state, out);
+    listed += out.size();
   }
+  EXPECT_GE(h_calls, s.generated);
+  EXPECT_LE(h_calls, 1 + listed);
   if (lazy) {
     EXPECT_LE(s.edge_evaluations + 1, s.generated);  // each one pops a pushed candidate
   } else {
@@ -373,8 +381,8 @@ void expectConsistentStats(const CountingProblem& problem, const SearchResult& r
   // Closed = expanded, plus the state whose pop ended the search (goal or limit).
   const bool ended_on_a_pop = r.status != SearchStatus::kNoPath;
   EXPECT_EQ(s.max_closed, s.expansions + (ended_on_a_pop ? 1 : 0));
-  // Every state closed once needs at least a node and a hash slot.
-  EXPECT_GE(s.memory_bytes, s.max_closed * 48);
+  // Every state closed once needs at least a node and a hash slot (or dense index entry).
+  EXPECT_GE(s.memory_bytes, s.max_closed * 28);
   EXPECT_EQ(s.collision_checks, 0u);
   EXPECT_GE(s.time_edge_checks_ms, 0.0);
   EXPECT_LE(s.time_edge_checks_ms, s.time_total_ms);
@@ -776,18 +784,28 @@ TEST(BestFirstSearch, InfiniteHeuristicPrunes) {
   }
 }
 
-TEST(BestFirstSearch, HeuristicCalledOncePerState) {
-  // The lazy variant pushes a state once per parent; h must still be asked once per state
-  // (expectConsistentStats checks the per-state count).
+TEST(BestFirstSearch, HeuristicAskedOncePerPush) {
+  // Nodes do not cache h (24 bytes a state instead of 32): the lazy variant asks it for every
+  // candidate it pushes, once per parent; the eager one for every candidate that would
+  // improve g, before its edge is checked. With h finite everywhere both counts are exact.
   GridProblem::Config config;
   config.nx = 25;
   config.ny = 25;
   config.blocked_fraction = 0.2;
   config.h_scale = 0.5;
-  GridProblem grid(config, {0, 0, 0}, {24, 24, 0});
-  const SearchResult r = search(grid, grid.start(), 1.0, true);
-  EXPECT_GT(r.stats.generated, r.stats.max_closed) << "the case must have duplicates";
-  EXPECT_LT(grid.heuristic_calls.size(), r.stats.generated);
+  for (bool lazy : {false, true}) {
+    GridProblem grid(config, {0, 0, 0}, {24, 24, 0});
+    const SearchResult r = search(grid, grid.start(), 1.0, lazy);
+    ASSERT_EQ(r.status, SearchStatus::kSolved);
+    std::uint64_t h_calls = 0;
+    for (const auto& [state, calls] : grid.heuristic_calls) h_calls += calls;
+    if (lazy) {
+      EXPECT_GT(r.stats.generated, r.stats.max_closed) << "the case must have duplicates";
+      EXPECT_EQ(h_calls, r.stats.generated);
+    } else {
+      EXPECT_EQ(h_calls, 1 + r.stats.edge_evaluations);
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -905,7 +923,7 @@ TEST(BestFirstSearchLimits, MemoryLimit) {
     const SearchResult full = bestFirstSearch(grid, grid.start(), options);
     EXPECT_EQ(full.status, SearchStatus::kSolved);
     EXPECT_GT(full.stats.memory_bytes, small.stats.memory_bytes);
-    EXPECT_GE(full.stats.memory_bytes, 40000u * 48);
+    EXPECT_GE(full.stats.memory_bytes, 40000u * 40);  // a 24-byte node, 16 bytes of slots
     // At most 2x slack on nodes (32 B) and open entries (32 B), 4x on slots (8 B).
     EXPECT_LE(full.stats.memory_bytes, 40000u * 96 + full.stats.max_open * 64 + 4096);
   }

@@ -71,10 +71,30 @@ TEST(StateTable, DenseMatchesUnorderedMap) {
     ASSERT_EQ(table[index].key, key);
   }
   EXPECT_EQ(table.size(), reference.size());
-  // The direct array counts in full, touched or not, and the records held; the room
-  // reserved for the others is address space, and growing into it never doubles.
-  EXPECT_EQ(table.bytes(), kBound * sizeof(std::uint32_t) + table.size() * sizeof(SearchNode));
-  EXPECT_EQ(table.growthBytes(3), 3 * sizeof(SearchNode));
+  // 100,000 draws from 2^18 keys reach all 64 pages of the index; the records take their
+  // chunks, and growing never doubles anything.
+  const std::size_t pages = kBound / StateTable::kPageKeys;
+  ChunkedVector<SearchNode> records;
+  for (std::size_t i = 0; i < table.size(); ++i) records.push_back(SearchNode::fresh(0));
+  EXPECT_EQ(table.bytes(), records.bytes() + pages * (StateTable::kPageKeys * 4 + sizeof(void*)));
+  EXPECT_EQ(table.growthBytes(3), records.growthBytes(3) + 3 * StateTable::kPageKeys * 4);
+}
+
+TEST(StateTable, DenseIndexPaysOnlyForThePagesReached) {
+  // A lattice's packed keys leave values unused (a 257-value joint takes 9 bits): a bound of
+  // 2^26 with keys in one corner of it allocates one 16-KiB page of index, not 256 MiB.
+  constexpr std::uint64_t kBound = std::uint64_t{1} << 26;
+  StateTable table(4, kBound);
+  ASSERT_TRUE(table.dense());
+  for (StateKey key = 0; key < 1000; ++key) table.findOrInsert(key);
+  bool inserted = false;
+  EXPECT_EQ(table.findOrInsert(kBound - 1, inserted), 1000u);  // a second page, far away
+  EXPECT_TRUE(inserted);
+  EXPECT_EQ(table.findOrInsert(17, inserted), 17u);
+  EXPECT_FALSE(inserted);
+  const std::size_t pointers = kBound / StateTable::kPageKeys * sizeof(void*);
+  const std::size_t records = (1001 * sizeof(SearchNode) + 4095) / 4096 * 4096 + sizeof(void*);
+  EXPECT_EQ(table.bytes(), records + 2 * StateTable::kPageKeys * 4 + pointers);
 }
 
 TEST(StateTable, LargeOrUnknownBoundsHash) {
@@ -91,7 +111,6 @@ TEST(StateTable, FreshNodeDefaults) {
   const SearchNode& node = table[index];
   EXPECT_EQ(node.key, std::numeric_limits<StateKey>::max());
   EXPECT_EQ(node.g, std::numeric_limits<double>::infinity());
-  EXPECT_TRUE(std::isnan(node.h));
   EXPECT_EQ(node.parent, kNoNode);
   EXPECT_FALSE(node.closed());
 }

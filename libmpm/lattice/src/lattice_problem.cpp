@@ -29,8 +29,9 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
     throw std::invalid_argument("the arm has " + std::to_string(checker_.dof()) +
                                 " joints but the lattice " + std::to_string(lattice_.dof()));
   }
-  if (lattice_.numActions() > 32) {
-    throw std::invalid_argument("at most 16 joints are supported");
+  if (lattice_.numActions() > 30) {  // Vertex's masks
+    throw std::invalid_argument("at most 15 joints are supported, the arm has " +
+                                std::to_string(lattice_.dof()));
   }
   if (auto* cfg = std::get_if<ConfigurationGoal>(&goal_)) {
     if (!lattice_.contains(cfg->config)) {
@@ -88,7 +89,7 @@ bool LatticeProblem::isMoveFree(const int* config, int action) {
   bool free = lattice_.applyAction(scratch2_.data(), action);
   if (free) {
     const std::uint32_t end = vertex(scratch2_.data());
-    const std::uint8_t end_status = vertices_[end].status;
+    const unsigned end_status = vertices_[end].status;
     const int joint = Lattice::actionJoint(action);
     const double delta = lattice_.delta();
     const double step = delta * Lattice::actionSign(action);
@@ -100,7 +101,7 @@ bool LatticeProblem::isMoveFree(const int* config, int action) {
     // answer does not matter (the horizon lets the checker stop there). Not asked when the
     // end is known to collide.
     constexpr double kMargin = 1.0 + 1e-9;
-    std::array<double, 16> reach{};  // the constructor allows at most 16 joints
+    std::array<double, 15> reach{};  // the constructor allows at most 15 joints
     // Nor at one check per step: the only sample is then the end, checked once for all the
     // edges that meet there, and a clearance query costs several checks.
     if (end_status != kColliding && c > 1) {

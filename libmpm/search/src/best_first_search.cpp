@@ -16,9 +16,9 @@
 
 // Memory per stored search node (the figure the docs quote), from state_table.h and
 // open_list.h, counted by capacity as the limit and stats.memory_bytes count it:
-//   - per state seen: a 32-byte node plus 16..32 bytes of hash slots (load <= 1/2): 48 bytes
-//     when both vectors are just full, up to 96 right after both double. Measured: 50 bytes
-//     per state on a 1000x1000 grid searched to exhaustion (1M states).
+//   - per state seen: a 24-byte node (in 2-MiB chunks) plus either 4 bytes of dense index
+//     (problems with a key bound up to 2^28, in the pages reached) or 16..32 bytes of hash
+//     slots (load <= 1/2): about 28 bytes dense, 40..56 hashed.
 //   - per open-list entry: 32 bytes (f, g, seq, state, parent), up to 64 after a doubling.
 // Eager keeps about one entry per open state (plus one per improvement of g); lazy up to one
 // per generated edge, its price for checking far fewer edges.
@@ -107,10 +107,8 @@ class Search {
   SearchStatus loop(StateKey start) {
     bool inserted = false;
     const std::uint32_t s = table_.findOrInsert(start, inserted);
-    SearchNode& start_node = table_[s];
-    start_node.g = 0.0;
-    start_node.h = problem_.heuristic(start);
-    push(OpenEntry{options_.weight * start_node.h, 0.0, 0, s, kNoNode});
+    table_[s].g = 0.0;
+    push(OpenEntry{options_.weight * problem_.heuristic(start), 0.0, 0, s, kNoNode});
     stats_.max_open = 1;  // later sizes are sampled after each expansion, the only growth
 
     while (true) {
@@ -228,14 +226,14 @@ class Search {
       if (options_.lazy) {
         // Every candidate is kept: a more expensive one is the fallback if a cheaper one's
         // edge turns out invalid, so none can be pruned before its edge is known.
-        const double h = heuristicOf(node);
+        const double h = problem_.heuristic(node.key);
         if (h == kInf) continue;  // admissible h = inf: the goal is unreachable from there
         push(OpenEntry{g_new + options_.weight * h, g_new, 0, n, state});
       } else {
         // Improvement is tested before validity: an edge that cannot lower g(succ) would not
         // be pushed whatever its validity, so checking it would only waste a collision check.
         if (!(g_new < node.g)) continue;
-        const double h = heuristicOf(node);
+        const double h = problem_.heuristic(node.key);
         if (h == kInf) continue;
         if (!edgeValid(key, node.key)) continue;
         node.g = g_new;
@@ -256,12 +254,6 @@ class Search {
         successor_nodes_[j] = kNoNode;
       }
     }
-  }
-
-  double heuristicOf(SearchNode& node) {
-    if (std::isnan(node.h)) node.h = problem_.heuristic(node.key);
-    assert(!std::isnan(node.h));
-    return node.h;
   }
 
   bool edgeValid(StateKey from, StateKey to) {

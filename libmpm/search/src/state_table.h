@@ -1,10 +1,11 @@
 #pragma once
 // The states a search has seen: a KeyTable (mpm/search/key_table.h) of search nodes.
 //
-// Memory (for the "memory per stored search node" figure): a SearchNode is 32 bytes (key,
-// g, h, parent, mark) and a slot 8 bytes with the table at most half full, so 16 to 32
-// bytes of slots per state. Both live in doubling vectors: a stored state costs 48 bytes
-// when they are just full, up to 96 right after both grow.
+// Memory (for the "memory per stored search node" figure): a SearchNode is 24 bytes (key,
+// g, parent, mark), in chunks that never double. A dense table (a lattice of up to 2^28
+// keys) adds 4 bytes of index per key in the pages the search reaches: about 28 bytes per
+// state. A hashed one adds a slot of 8 bytes with the table at most half full, 16 to 32
+// bytes per state: 40 to 56.
 
 #include <cstdint>
 #include <limits>
@@ -26,20 +27,18 @@ struct SearchNode {
   /// Best cost from the start found so far through a valid edge (eager) or the final one
   /// (lazy sets it on closing); exact once closed.
   double g;
-  /// Heuristic cached at first use (the domain's heuristic may be costly and, in the lazy
-  /// variant, a state is pushed once per parent); NaN until computed.
-  double h;
+  // No cached heuristic: it would make the node 32 bytes, a third more memory per state,
+  // to save one evaluation per push after the first (the lattice's is a table look-up).
   std::uint32_t parent;
   std::uint32_t mark;
 
   bool closed() const { return mark == kClosedMark; }
-  /// A state just seen: no cost, no heuristic yet, no parent, never listed.
+  /// A state just seen: no cost, no parent, never listed.
   static SearchNode fresh(StateKey key) {
-    return {key, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(),
-            kNoNode, 0};
+    return {key, std::numeric_limits<double>::infinity(), kNoNode, 0};
   }
 };
-static_assert(sizeof(SearchNode) == 32, "the documented memory figures assume 32 bytes");
+static_assert(sizeof(SearchNode) == 24, "the documented memory figures assume 24 bytes");
 
 /// The search's states: dense node indices, in order of first sight.
 using StateTable = KeyTable<SearchNode>;

@@ -83,16 +83,19 @@ class LatticeProblem : public SearchProblem {
 
  private:
   enum : std::uint8_t { kUnknown = 0, kFree = 1, kColliding = 2 };
-  /// What is known of one configuration: 24 bytes. The xy goal distance is not cached: the
-  /// search asks for a state's heuristic once and tests it for the goal once, so a cache
-  /// would save at most one forward kinematics per state for 8 bytes each.
+  /// What is known of one configuration: 16 bytes (a full 3-link lattice has 16.9 M of
+  /// them). The masks have a bit per action, 30 at most, which is why 15 joints are the
+  /// limit. The xy goal distance is not cached: the search asks for a state's heuristic
+  /// once per push and tests it for the goal once, so a cache would save little forward
+  /// kinematics for 8 bytes more each.
   struct Vertex {
-    StateKey key;                 ///< the configuration, encoded with no action
-    std::uint32_t edges_checked;  ///< bit a: the move by action a has been checked
-    std::uint32_t edges_free;     ///< bit a: ... and is free
-    std::uint8_t status;
-    static Vertex fresh(StateKey key) { return {key, 0, 0, kUnknown}; }
+    StateKey key;                      ///< the configuration, encoded with no action
+    std::uint32_t edges_checked : 30;  ///< bit a: the move by action a has been checked
+    std::uint32_t status : 2;          ///< kUnknown, kFree or kColliding
+    std::uint32_t edges_free;          ///< bit a: ... and is free
+    static Vertex fresh(StateKey key) { return {key, 0, kUnknown, 0}; }
   };
+  static_assert(sizeof(Vertex) == 16, "the documented memory figures assume 16 bytes");
   /// The index of `config`'s record (stable; a reference is not, across an insertion).
   std::uint32_t vertex(const int* config);
   bool checkConfiguration(const double* q);

@@ -1,24 +1,22 @@
 #pragma once
 // A map from StateKey to a small record, as an open-addressing hash table of 8-byte slots
-// (a record index and 32 hash bits) over the records themselves in one flat vector. No
-// per-record allocation and no pointer chase per lookup, unlike std::unordered_map (a heap
-// node per element): the search's state table and the lattice's collision cache are both
-// this, and both sit on the hot path of every expansion.
+// (a record index and 32 hash bits) over the records themselves, stored densely in order of
+// insertion in a ChunkedVector. No per-record allocation and no pointer chase per lookup,
+// unlike std::unordered_map (a heap node per element): the search's state table and the
+// lattice's collision cache are both this, and both sit on the hot path of every expansion.
 //
-// Memory: records are dense (their size each), slots are at most half full, so 16 to 32
-// bytes of slots per record. Both live in doubling vectors.
+// Memory: records are dense (their size each, in 2-MiB chunks that never move or double),
+// slots are at most half full, so 16 to 32 bytes of slots per record; the slots double.
 //
-// Records are addressed by index, stable for the table's life; references are not (the
-// record vector reallocates as it grows), so hold an index across an insertion.
+// Records are addressed by index, stable for the table's life; so are references to them
+// (chunks never move), but an index is what the table hands out.
 //
-// Dense mode: when every key is known to lie below a small bound (a lattice of a few
-// joints has 2^16 .. 2^20 configurations), the slots become one 4-byte record index per
-// possible key, looked up directly: no hash, no probe, no growth. The array comes from
-// calloc, so its untouched pages (most of them, for a short search) are never backed by
-// memory; bytes() still counts all of it, as a limit must. The records vector reserves
-// room for every key at once, which is address space only (the kernel backs a page when
-// it is first written): it never doubles, so it never holds an old and a new buffer at
-// once, and bytes() counts the records it holds, which is what occupies memory.
+// Dense mode: when every key is known to lie below a bound (a lattice of a few joints has
+// 2^16 .. 2^26 keys), the slots become one 4-byte record index per possible key, looked up
+// directly: no hash, no probe, no growth. That array is paged: 16-KiB pages of it are
+// calloc'd when a key in them first occurs, so a search pays for the part of the key space
+// it reaches, and a lattice whose packed keys leave values unused (a limited joint with
+// 257 values takes 9 bits) never pays for those at all. bytes() counts the pages allocated.
 
 #include <algorithm>
 #include <cassert>
@@ -30,6 +28,7 @@
 #include <new>
 #include <vector>
 
+#include "mpm/search/chunked_vector.h"
 #include "mpm/search/large_page_allocator.h"
 #include "mpm/search/search_problem.h"
 
@@ -44,21 +43,21 @@ class KeyTable {
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   static constexpr std::size_t kMaxRecords = kNone - 1;
 
-  /// The largest key bound dense mode takes: 4 bytes per possible key, 64 MiB of address
-  /// space at most.
-  static constexpr std::uint64_t kMaxDenseKeys = std::uint64_t{1} << 24;
+  /// The largest key bound dense mode takes: 8 bytes of page pointers per 4096 possible keys,
+  /// 512 KiB of them at most.
+  static constexpr std::uint64_t kMaxDenseKeys = std::uint64_t{1} << 28;
+  /// Keys per page of the dense index (16 KiB).
+  static constexpr std::uint64_t kPageKeys = 4096;
 
   /// `key_bound` > 0 promises that every key is below it; up to kMaxDenseKeys that makes
-  /// the table dense. 0 (or a larger bound) hashes.
+  /// the table dense. 0 (or a larger bound) hashes, starting with room for
+  /// `expected_records` without a re-hash.
   explicit KeyTable(std::size_t expected_records = 0, std::uint64_t key_bound = 0) {
     if (key_bound > 0 && key_bound <= kMaxDenseKeys) {
-      records_.reserve(key_bound);
       dense_bound_ = key_bound;
-      dense_.reset(static_cast<std::uint32_t*>(std::calloc(key_bound, sizeof(std::uint32_t))));
-      if (!dense_) throw std::bad_alloc();
+      pages_.resize((key_bound + kPageKeys - 1) / kPageKeys);
       return;
     }
-    records_.reserve(expected_records);
     std::size_t slots = 16;
     while (slots < 2 * expected_records) slots *= 2;
     slots_.assign(slots, Slot{kNone, 0});
@@ -71,9 +70,15 @@ class KeyTable {
   /// The index of `key`'s record, appending Record::fresh(key) if `key` is new; `inserted`
   /// says which. Precondition: !full(), and key < the key bound of a dense table.
   std::uint32_t findOrInsert(StateKey key, bool& inserted) {
-    if (dense_) {
+    if (dense()) {
       assert(key < dense_bound_);
-      std::uint32_t& entry = dense_[key];  // the index + 1; 0 for no record
+      auto& page = pages_[key / kPageKeys];
+      if (!page) {
+        page.reset(static_cast<std::uint32_t*>(std::calloc(kPageKeys, sizeof(std::uint32_t))));
+        if (!page) throw std::bad_alloc();
+        ++pages_used_;
+      }
+      std::uint32_t& entry = page.get()[key % kPageKeys];  // the index + 1; 0 for no record
       inserted = entry == 0;
       if (!inserted) return entry - 1;
       assert(!full());
@@ -117,23 +122,22 @@ class KeyTable {
   std::size_t size() const { return records_.size(); }
   bool full() const { return records_.size() >= kMaxRecords; }
 
-  /// Bytes held: by capacity, what the allocator has handed out, except the dense mode's
-  /// reserved records, of which only those written occupy memory.
+  /// Bytes held: the records' chunks (ChunkedVector::bytes), the slots by capacity, the dense
+  /// index by the pages allocated and their pointers.
   std::size_t bytes() const {
-    if (dense()) return records_.size() * sizeof(Record) + dense_bound_ * sizeof(std::uint32_t);
-    return records_.capacity() * sizeof(Record) + slots_.capacity() * sizeof(Slot);
+    if (dense()) {
+      return records_.bytes() + pages_used_ * kPageKeys * sizeof(std::uint32_t) +
+             pages_.capacity() * sizeof(pages_[0]);
+    }
+    return records_.bytes() + slots_.capacity() * sizeof(Slot);
   }
-  /// At most how much more memory inserting `extra` more records takes at its peak: a
-  /// vector that doubles holds its old and its new buffer at once, 2x its old size more.
+  /// At most how much more memory inserting `extra` more records takes at its peak: the
+  /// records' chunks, and a doubling of the slots (old and new array at once) or a new page
+  /// of the dense index per record.
   std::size_t growthBytes(std::size_t extra) const {
-    if (dense()) return extra * sizeof(Record);  // into the reserved room, never a doubling
-    std::size_t add = 0;
-    if (records_.size() + extra > records_.capacity()) {
-      add += 2 * std::max(records_.capacity(), extra) * sizeof(Record);
-    }
-    if (!dense() && 2 * (records_.size() + extra) > slots_.size()) {
-      add += 2 * slots_.size() * sizeof(Slot);
-    }
+    std::size_t add = records_.growthBytes(extra);
+    if (dense()) return add + extra * kPageKeys * sizeof(std::uint32_t);
+    if (2 * (records_.size() + extra) > slots_.size()) add += 2 * slots_.size() * sizeof(Slot);
     return add;
   }
 
@@ -170,10 +174,11 @@ class KeyTable {
     void operator()(std::uint32_t* p) const { std::free(p); }
   };
 
-  std::vector<Record, LargePageAllocator<Record>> records_;
+  ChunkedVector<Record> records_;
   std::vector<Slot, LargePageAllocator<Slot>> slots_;
   std::size_t mask_ = 0;
-  std::unique_ptr<std::uint32_t[], Free> dense_;
+  std::vector<std::unique_ptr<std::uint32_t, Free>> pages_;  // dense mode: null until used
+  std::size_t pages_used_ = 0;
   std::uint64_t dense_bound_ = 0;
 };
 

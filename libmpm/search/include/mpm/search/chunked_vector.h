@@ -1,0 +1,94 @@
+#pragma once
+// An append-only array of trivially copyable records in fixed 2-MiB chunks that never move.
+//
+// Why not std::vector: a vector of millions of records doubles by copying all of them into
+// a buffer twice the size, holding both at once. That is 3x the records' memory at the peak
+// (a full 3-link lattice's 16.9 M states then need more than a GiB that they fit in), and
+// a stall of 0.1-0.4 s that no clock poll can interrupt (a time limit overran by that
+// much). Here growing adds one chunk: no copy, no old buffer, and the memory held is the
+// records' own, rounded up to a chunk.
+//
+// Indexing costs a division by a compile-time constant (a multiply) and one more load, of a
+// chunk pointer that stays in the cache. Every chunk after the first is 2-MiB aligned and
+// madvise(MADV_HUGEPAGE)d, so a big table faults in huge pages (see large_page_allocator.h);
+// the first stays on small pages, so a short search only backs the few it touches.
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace mpm {
+
+template <class T>
+class ChunkedVector {
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>,
+                "chunks hold raw records: no constructors or destructors are run");
+
+ public:
+  static constexpr std::size_t kChunkBytes = std::size_t{2} << 20;
+  static constexpr std::size_t kChunk = kChunkBytes / sizeof(T);  ///< records per chunk
+  /// The granule in which the first chunk's use is counted: the kernel's small page.
+  static constexpr std::size_t kPageBytes = 4096;
+
+  T& operator[](std::size_t i) { return chunks_[i / kChunk].get()[i % kChunk]; }
+  const T& operator[](std::size_t i) const { return chunks_[i / kChunk].get()[i % kChunk]; }
+
+  std::size_t size() const { return size_; }
+
+  void push_back(const T& value) {
+    if (size_ == chunks_.size() * kChunk) addChunk();
+    (*this)[size_] = value;
+    ++size_;
+  }
+
+  /// Memory held: every chunk after the first in full (a huge page, backed whole at its first
+  /// touch), the first by the small pages its records reach.
+  std::size_t bytes() const {
+    if (chunks_.empty()) return 0;
+    const std::size_t first = std::min(size_, kChunk) * sizeof(T);
+    return (first + kPageBytes - 1) / kPageBytes * kPageBytes + (chunks_.size() - 1) * kChunkBytes +
+           chunks_.capacity() * sizeof(chunks_[0]);
+  }
+  /// At most how much bytes() grows when `extra` more records are appended. Never a doubling:
+  /// the new records' chunks, or their pages in the first chunk.
+  std::size_t growthBytes(std::size_t extra) const {
+    const std::size_t needed = (size_ + extra + kChunk - 1) / kChunk;
+    const std::size_t chunks = needed > chunks_.size() ? needed - chunks_.size() : 0;
+    const std::size_t in_first = std::min(size_ + extra, kChunk) - std::min(size_, kChunk);
+    const std::size_t first = in_first > 0 ? in_first * sizeof(T) + kPageBytes : 0;
+    // The pointer vector may double too (8 bytes a chunk: 16 KiB at 4 GiB of records).
+    const std::size_t pointers = chunks_.size() + chunks > chunks_.capacity()
+                                     ? 2 * std::max(chunks_.capacity(), chunks) * sizeof(chunks_[0])
+                                     : 0;
+    return chunks * kChunkBytes + first + pointers;
+  }
+
+ private:
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+
+  void addChunk() {
+    const bool huge = !chunks_.empty();
+    void* p = std::aligned_alloc(huge ? kChunkBytes : 64, kChunkBytes);
+    if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (huge) ::madvise(p, kChunkBytes, MADV_HUGEPAGE);  // a hint: without THP pages stay small
+#endif
+    std::unique_ptr<T, Free> chunk(static_cast<T*>(p));  // freed if the push below throws
+    chunks_.push_back(std::move(chunk));
+  }
+
+  std::vector<std::unique_ptr<T, Free>> chunks_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace mpm
