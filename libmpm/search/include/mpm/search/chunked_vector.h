@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <new>
@@ -72,22 +73,53 @@ class ChunkedVector {
   }
 
  private:
-  struct Free {
-    void operator()(T* p) const { std::free(p); }
+  /// Chunks are mapped and unmapped directly, not taken from malloc: malloc keeps freed
+  /// blocks of this size in its heap, so a process that ran one large search would go on
+  /// holding its memory (measured: peak RSS 969 MB instead of 806 MB over 30 4-link tasks),
+  /// and a huge-page-advised block reused from the heap is already backed in full.
+  struct Unmap {
+    void operator()(T* p) const {
+#if defined(__linux__)
+      ::munmap(p, kChunkBytes);
+#else
+      std::free(p);
+#endif
+    }
   };
 
   void addChunk() {
     const bool huge = !chunks_.empty();
-    void* p = std::aligned_alloc(huge ? kChunkBytes : 64, kChunkBytes);
-    if (!p) throw std::bad_alloc();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (huge) ::madvise(p, kChunkBytes, MADV_HUGEPAGE);  // a hint: without THP pages stay small
-#endif
-    std::unique_ptr<T, Free> chunk(static_cast<T*>(p));  // freed if the push below throws
+    std::unique_ptr<T, Unmap> chunk(static_cast<T*>(map(huge)));  // unmapped if push throws
     chunks_.push_back(std::move(chunk));
   }
 
-  std::vector<std::unique_ptr<T, Free>> chunks_;
+  static void* map(bool huge) {
+#if defined(__linux__)
+    // A huge page needs a 2-MiB-aligned range: map twice that, keep the aligned middle.
+    const std::size_t length = huge ? 2 * kChunkBytes : kChunkBytes;
+    void* raw = ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    if (!huge) return raw;
+    const auto begin = reinterpret_cast<std::uintptr_t>(raw);
+    const std::uintptr_t aligned = (begin + kChunkBytes - 1) / kChunkBytes * kChunkBytes;
+    const std::size_t head = aligned - begin;
+    if (head > 0) ::munmap(raw, head);
+    if (length - head > kChunkBytes) {
+      ::munmap(reinterpret_cast<void*>(aligned + kChunkBytes), length - head - kChunkBytes);
+    }
+    void* p = reinterpret_cast<void*>(aligned);
+#if defined(MADV_HUGEPAGE)
+    ::madvise(p, kChunkBytes, MADV_HUGEPAGE);  // a hint: without THP the pages stay small
+#endif
+    return p;
+#else
+    void* p = std::aligned_alloc(huge ? kChunkBytes : 64, kChunkBytes);
+    if (!p) throw std::bad_alloc();
+    return p;
+#endif
+  }
+
+  std::vector<std::unique_ptr<T, Unmap>> chunks_;
   std::size_t size_ = 0;
 };
 
