@@ -952,7 +952,7 @@ TEST(BestFirstSearchLimits, DeadlinePassedStopsBeforeTheFirstExpansion) {
 }
 
 // A reallocation no poll can interrupt is not started if it would end after the deadline:
-// before any has been timed the search assumes 1 ns a byte, so one of 10^15 bytes (11 days)
+// before any has been timed the search assumes 2 ns a byte, so one of 2^50 bytes (26 days)
 // cannot end within the hour; one below the timed size (4 MiB) is never predicted.
 TEST(BestFirstSearchLimits, ReallocationThatWouldEndAfterTheDeadlineIsNotStarted) {
   SearchOptions options;

@@ -1,6 +1,7 @@
 #include "mpm/search/best_first_search.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <chrono>
 #include <cmath>
@@ -49,9 +50,8 @@ constexpr std::uint64_t kTimedGrowthBytes = std::uint64_t{4} << 20;
 /// stay in the caches and are faster per byte than the large ones it is for.
 constexpr std::uint64_t kCalibratingGrowthBytes = std::uint64_t{32} << 20;
 /// What a reallocation is taken to cost, per byte the containers grow by, before one has
-/// been timed: 1 GB/s, slower than this machine's ~4 GB/s for moving records and
-/// re-hashing them.
-constexpr double kAssumedSecondsPerGrowthByte = 1e-9;
+/// been timed: 500 MB/s, a hash table's re-hash on this machine (see calibrate()).
+constexpr double kAssumedSecondsPerGrowthByte = 2e-9;
 
 void validateOptions(const SearchOptions& options) {
   if (!std::isfinite(options.weight) || !(options.weight >= 1.0)) {
@@ -70,6 +70,10 @@ std::function<bool()> pollDeadline(const SearchOptions& options) {
 /// One run of the search; the object only exists to keep the hot loop's state in members
 /// instead of a dozen parameters.
 class Search {
+  /// The containers whose growth is predicted apart (see calibrate()).
+  enum Part { kStates, kOpen, kProblem, kParts };
+  using Parts = std::array<std::uint64_t, kParts>;
+
  public:
   Search(SearchProblem& problem, const SearchOptions& options)
       : problem_(problem), options_(options), table_(kInitialStates, problem.keyBound()) {
@@ -126,7 +130,9 @@ class Search {
       stats_.memory_bytes = std::max(stats_.memory_bytes, held);
       // Also stop if the expansion could grow a container past the limit: the limit then
       // bounds what the search ever holds, not only what it held at the last check.
-      const std::uint64_t growth = growthBound();
+      const Parts growth_parts = partGrowth();
+      const std::uint64_t growth =
+          growth_parts[kStates] + growth_parts[kOpen] + growth_parts[kProblem];
       if (held > options_.max_memory_bytes || held + growth > options_.max_memory_bytes) {
         return SearchStatus::kMemoryLimit;
       }
@@ -136,29 +142,53 @@ class Search {
         if (!expand(state)) return SearchStatus::kMemoryLimit;
         continue;
       }
-      // This expansion may reallocate a large container, which no poll can interrupt. The
-      // bound counts the old and the new buffer of every container that could double, twice
+      // This expansion may reallocate a large container, which no poll can interrupt. Each
+      // bound counts the old and the new buffer of a container that could double, twice
       // what a reallocation adds, so rate x bound carries a margin of 2 on the rate.
       const Clock::time_point before = Clock::now();
-      const double per_byte =
-          seconds_per_growth_byte_ > 0.0 ? seconds_per_growth_byte_ : kAssumedSecondsPerGrowthByte;
-      const auto predicted = std::chrono::duration<double>(per_byte * static_cast<double>(growth));
+      double seconds = 0.0;
+      for (int part = 0; part < kParts; ++part) {
+        const double rate =
+            seconds_per_byte_[part] > 0.0 ? seconds_per_byte_[part] : kAssumedSecondsPerGrowthByte;
+        seconds += rate * static_cast<double>(growth_parts[part]);
+      }
+      const auto predicted = std::chrono::duration<double>(seconds);
       if (before + std::chrono::duration_cast<Clock::duration>(predicted) >= *options_.deadline) {
         return SearchStatus::kTimeout;
       }
+      const Parts held_parts = partBytes();
       if (!expand(state)) return SearchStatus::kMemoryLimit;
-      // Timed only if a container did reallocate (the bound is reached only now and then),
-      // by more than the caches hold. The smallest rate seen is kept: a busy machine only
-      // ever makes one look slower.
-      const std::uint64_t after = bytes();
-      const std::uint64_t grew = after > held ? after - held : 0;
-      if (grew >= kCalibratingGrowthBytes) {
-        const double rate = std::chrono::duration<double>(Clock::now() - before).count() /
-                            static_cast<double>(grew);
-        seconds_per_growth_byte_ =
-            seconds_per_growth_byte_ > 0.0 ? std::min(seconds_per_growth_byte_, rate) : rate;
+      calibrate(held_parts, Clock::now() - before);
+    }
+  }
+
+  /// Learns a part's cost per byte from an expansion that grew it alone, by more than the
+  /// caches hold (the bound is reached only now and then, so most timed expansions grew
+  /// nothing). Per part, because the costs differ tenfold: the open list doubles by one
+  /// memmove (measured 0.15-0.2 ns a byte), a hash table re-places every record at random
+  /// (2 ns a byte). One rate for all, the smallest seen, learnt from the open list, once
+  /// predicted 17 ms for a 136-ms re-hash of 4 M states and overran a 10-s limit by 117 ms.
+  /// The largest rate seen is kept: a part may mix both kinds (the OMPL bridge's problem
+  /// holds a vertex table and a tree vector), and a prediction too high only ends the
+  /// search a reallocation early, where one too low overruns the limit.
+  void calibrate(const Parts& held_before, Clock::duration took) {
+    const Parts after = partBytes();
+    int grown = -1;
+    std::uint64_t others = 0;
+    for (int part = 0; part < kParts; ++part) {
+      const std::uint64_t grew =
+          after[part] > held_before[part] ? after[part] - held_before[part] : 0;
+      if (grew >= kCalibratingGrowthBytes && grown < 0) {
+        grown = part;
+      } else {
+        others += grew;
       }
     }
+    if (grown < 0 || others >= kCalibratingGrowthBytes / 8) return;
+    const double rate = std::chrono::duration<double>(took).count() /
+                        static_cast<double>(after[grown] - held_before[grown]);
+    double& known = seconds_per_byte_[grown];
+    known = std::max(known, rate);
   }
 
   /// Pops entries until one closes a state; false once the open list is exhausted.
@@ -274,12 +304,13 @@ class Search {
     open_.push(entry);
   }
 
-  /// At most how much bytes() grows in one expansion: as many new states and open entries
+  /// At most how much each part grows in one expansion: as many new states and open entries
   /// as the largest successor list so far allows (the successor buffer's capacity).
-  std::uint64_t growthBound() const {
+  Parts partGrowth() const {
     const std::size_t k = std::max<std::size_t>(successors_.capacity(), 1);
-    return table_.growthBytes(k) + open_.growthBytes(k) + problem_.memoryGrowthBound();
+    return {table_.growthBytes(k), open_.growthBytes(k), problem_.memoryGrowthBound()};
   }
+  Parts partBytes() const { return {table_.bytes(), open_.bytes(), problem_.memoryBytes()}; }
 
   /// The search's containers plus whatever the problem holds for it (its caches), so that a
   /// memory limit bounds the whole planning query.
@@ -296,8 +327,8 @@ class Search {
   std::vector<std::uint32_t> successor_nodes_;
   std::uint64_t closed_ = 0;
   std::uint32_t goal_ = kNoNode;
-  std::function<bool()> past_deadline_;   // options_.deadline, polled
-  double seconds_per_growth_byte_ = 0.0;  // the smallest timed so far; 0 before the first
+  std::function<bool()> past_deadline_;            // options_.deadline, polled
+  std::array<double, kParts> seconds_per_byte_{};  // per part, largest timed; 0 before one
   Clock::duration edge_check_time_{0};
   std::uint64_t timed_edges_ = 0;
   SearchStats stats_;
