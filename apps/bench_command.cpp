@@ -4,6 +4,10 @@
 // ompl_benchmark_statistics, and our summary table and plots.
 #include <unistd.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>  // malloc_trim
+#endif
+
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -221,6 +225,16 @@ int runBench(const std::vector<std::string>& argv) {
                 ompl::toString(bridge::latticePathCost(ss->getSolutionPath(), units));
           }
         });
+    // Before every run, outside its timing: consolidate the previous run's garbage. Benchmark
+    // frees each run's PlannerData (a state per vertex, 10^5 to 10^6 small blocks in glibc's
+    // fastbins) only after the run; the next run's first large malloc then consolidated them
+    // inside solve(), which Benchmark charged to that run: 20-130 ms too long in every other
+    // run of arm4_cfg task 19 at --time-limit 0.2 (docs/RELIABILITY.md, "Limits").
+    benchmark.setPreRunEvent([](const ob::PlannerPtr&) {
+#if defined(__GLIBC__)
+      malloc_trim(0);
+#endif
+    });
     ompl::tools::Benchmark::Request request(time_limit, memory_mb, runs, 0.05, false, false, true);
     benchmark.benchmark(request);
     const fs::path log = out / ("task_" + std::to_string(task.id) + ".log");
