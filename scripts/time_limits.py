@@ -12,7 +12,7 @@ planner:
 
 Prints a Markdown table of the median and largest overrun per planner, command and limit.
 Usage: scripts/time_limits.py [--build build] [--runs 5] [--limits 0.2,1,10] [--tasks 18,19]
-                              [--commands plan,bench]
+                              [--commands plan,bench] [--log FILE]
 """
 import argparse
 import json
@@ -26,6 +26,7 @@ import tempfile
 import time
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LOG = None  # --log: one line per `mpm plan` run
 TASK_SET = os.path.join(REPO, "scenes", "tasks", "arm4_cfg.json")
 PLANNERS = {  # mpm plan's --planner (and --weight), mpm bench's name
     "A*": (["--planner", "astar"], "lattice-astar"),
@@ -44,7 +45,14 @@ def wall(cmd):
     elapsed = time.monotonic() - began
     if done.returncode not in (0, 3, 4, 5, 6, 7, 8):  # outcomes (docs/CLI.md), not errors
         sys.exit("%s: exit %d\n%s" % (" ".join(cmd), done.returncode, done.stderr))
-    return elapsed, json.loads(done.stdout)["status"]
+    result = json.loads(done.stdout)
+    if LOG:  # every run's own figures, to tell a slow search from a slow exit
+        stats = result["stats"]
+        LOG.write("%s\t%.1f ms wall\t%s\tsearch %.1f ms\t%d expansions\t%.0f MB\n" % (
+            " ".join(cmd[cmd.index("--planner"):]), 1000 * elapsed, result["status"],
+            stats["time_ms"], stats["expansions"], stats["memory_bytes"] / 1e6))
+        LOG.flush()
+    return elapsed, result["status"]
 
 
 def main():
@@ -54,7 +62,11 @@ def main():
     p.add_argument("--limits", default="0.2,1,10")
     p.add_argument("--tasks", default="18,19")
     p.add_argument("--commands", default="plan,bench", help="plan, bench or both")
+    p.add_argument("--log", help="also write each `mpm plan` run's status, search time, "
+                   "expansions and memory to this file")
     args = p.parse_args()
+    global LOG
+    LOG = open(args.log, "w") if args.log else None
     mpm = os.path.join(REPO, args.build, "bin", "mpm")
     task_set = json.load(open(TASK_SET))
     units = task_set["scene"]["units"]
