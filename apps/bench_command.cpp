@@ -15,6 +15,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -213,8 +214,12 @@ int runBench(const std::vector<std::string>& argv) {
     // for the others it is OMPL's raw "solution length" (L1 travel in radians, as the
     // compound of SO2 and real joints sums its joints' distances, logged to 6 decimals) over
     // delta. The simplified path is still in the SimpleSetup when this event runs.
+    auto last_graph_states = std::make_shared<long long>(0);  // of the run before
     benchmark.setPostRunEvent(
-        [delta, units, ss](const ob::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
+        [delta, units, ss, last_graph_states](const ob::PlannerPtr&,
+                                              ompl::tools::Benchmark::RunProperties& run) {
+          auto states = run.find("graph states INTEGER");
+          *last_graph_states = states == run.end() ? 0 : std::stoll(states->second);
           auto length = run.find("solution length REAL");
           if (length == run.end()) return;
           if (!run.count("lattice_cost REAL")) {
@@ -225,14 +230,18 @@ int runBench(const std::vector<std::string>& argv) {
                 ompl::toString(bridge::latticePathCost(ss->getSolutionPath(), units));
           }
         });
-    // Before every run, outside its timing: consolidate the previous run's garbage. Benchmark
-    // frees each run's PlannerData (a state per vertex, 10^5 to 10^6 small blocks in glibc's
+    // Before a run that follows a large one, outside its timing: consolidate the previous
+    // run's garbage. Benchmark frees each run's PlannerData (a state per vertex, in glibc's
     // fastbins) only after the run; the next run's first large malloc then consolidated them
     // inside solve(), which Benchmark charged to that run: 20-130 ms too long in every other
     // run of arm4_cfg task 19 at --time-limit 0.2 (docs/RELIABILITY.md, "Limits").
-    benchmark.setPreRunEvent([](const ob::PlannerPtr&) {
+    // malloc_trim(0) consolidates every arena (the runs' threads have their own), but it
+    // also hands the memory back to the kernel, and a run then faults it in again: after
+    // every run, the 2-link hard set's lattice A* median went from 12 to 30 ms. Hence only
+    // after a run whose graph had at least 10^5 states.
+    benchmark.setPreRunEvent([last_graph_states](const ob::PlannerPtr&) {
 #if defined(__GLIBC__)
-      malloc_trim(0);
+      if (*last_graph_states >= 100000) malloc_trim(0);
 #endif
     });
     ompl::tools::Benchmark::Request request(time_limit, memory_mb, runs, 0.05, false, false, true);
