@@ -315,8 +315,10 @@ class Search {
   /// The search's containers plus whatever the problem holds for it (its caches), so that a
   /// memory limit bounds the whole planning query.
   std::uint64_t bytes() const {
-    return table_.bytes() + open_.bytes() + successors_.capacity() * sizeof(Successor) +
-           successor_nodes_.capacity() * sizeof(std::uint32_t) + problem_.memoryBytes();
+    const Parts parts = partBytes();
+    return parts[kStates] + parts[kOpen] + parts[kProblem] +
+           successors_.capacity() * sizeof(Successor) +
+           successor_nodes_.capacity() * sizeof(std::uint32_t);
   }
 
   SearchProblem& problem_;

@@ -1,13 +1,13 @@
 #pragma once
-// An allocator for the search's big flat containers (state and vertex tables, the open
-// list): blocks of 32 MiB and more are 2-MiB aligned and, on Linux, marked for transparent
-// huge pages (madvise(MADV_HUGEPAGE); Debian's default THP mode is "madvise", so nothing
-// else asks for them). A table of millions of records then faults its memory in 2-MiB pages
-// instead of 4-KiB ones: perf showed 9 % of a 4-link search's time in page faults, most of
-// it while a doubling container wrote its new buffer, the stall that a time limit has to
-// wait out. Smaller blocks are 64-byte aligned (a cache line), as the open list's heap
-// layout wants, and stay on small pages: a short search that touches a few pages of a
-// table would otherwise have whole 2-MiB pages zeroed for it.
+// An allocator for the search's big flat containers that still double (the key tables' hash
+// slots, the open list; records live in ChunkedVector, which maps its own): blocks of 32 MiB and
+// more are 2-MiB aligned and, on Linux, marked for transparent huge pages (madvise(MADV_HUGEPAGE);
+// Debian's default THP mode is "madvise", so nothing else asks for them). A table of millions of
+// records then faults its memory in 2-MiB pages instead of 4-KiB ones: perf showed 9 % of a 4-link
+// search's time in page faults, most of it while a doubling container wrote its new buffer, the
+// stall that a time limit has to wait out. Smaller blocks are 64-byte aligned (a cache line), as
+// the open list's heap layout wants, and stay on small pages: a short search that touches a few
+// pages of a table would otherwise have whole 2-MiB pages zeroed for it.
 
 #include <cstddef>
 #include <cstdlib>
