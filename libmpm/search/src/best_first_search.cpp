@@ -46,13 +46,6 @@ constexpr std::size_t kInitialStates = 1024;
 /// Expansions whose growth bound reaches this many bytes are timed against the deadline:
 /// smaller reallocations take well under a millisecond.
 constexpr std::uint64_t kTimedGrowthBytes = std::uint64_t{4} << 20;
-/// Reallocations that add at least this many bytes calibrate the prediction: smaller ones
-/// stay in the caches and are faster per byte than the large ones it is for.
-constexpr std::uint64_t kCalibratingGrowthBytes = std::uint64_t{32} << 20;
-/// What a reallocation is taken to cost, per byte the containers grow by, before one has
-/// been timed: 500 MB/s, a hash table's re-hash on this machine (see calibrate()).
-constexpr double kAssumedSecondsPerGrowthByte = 2e-9;
-
 void validateOptions(const SearchOptions& options) {
   if (!std::isfinite(options.weight) || !(options.weight >= 1.0)) {
     std::ostringstream message;
@@ -73,6 +66,14 @@ class Search {
   /// The containers whose growth is predicted apart (see calibrate()).
   enum Part { kStates, kOpen, kProblem, kParts };
   using Parts = std::array<std::uint64_t, kParts>;
+  /// The least a reallocation is taken to cost, per byte of its part's growth bound (twice
+  /// what it adds), whatever was timed. Measured on 4-link searches whose memory came fresh
+  /// from the kernel (the first search in a process; later ones reuse freed memory and ran up
+  /// to 5x faster): the state table's re-hash took up to 5 ns per byte it added, the open
+  /// list's doubling 2.4. Floors rather than starting values, so that a fast re-hash timed in
+  /// reused memory cannot talk the prediction down before one into fresh memory. The
+  /// problem's caches are not known here: they get the state table's rate.
+  static constexpr std::array<double, kParts> kLeastSecondsPerBoundByte = {3e-9, 1.5e-9, 3e-9};
 
  public:
   Search(SearchProblem& problem, const SearchOptions& options)
@@ -148,8 +149,7 @@ class Search {
       const Clock::time_point before = Clock::now();
       double seconds = 0.0;
       for (int part = 0; part < kParts; ++part) {
-        const double rate =
-            seconds_per_byte_[part] > 0.0 ? seconds_per_byte_[part] : kAssumedSecondsPerGrowthByte;
+        const double rate = std::max(seconds_per_byte_[part], kLeastSecondsPerBoundByte[part]);
         seconds += rate * static_cast<double>(growth_parts[part]);
       }
       const auto predicted = std::chrono::duration<double>(seconds);
@@ -162,15 +162,16 @@ class Search {
     }
   }
 
-  /// Learns a part's cost per byte from an expansion that grew it alone, by more than the
-  /// caches hold (the bound is reached only now and then, so most timed expansions grew
-  /// nothing). Per part, because the costs differ tenfold: the open list doubles by one
-  /// memmove (measured 0.15-0.2 ns a byte), a hash table re-places every record at random
-  /// (2 ns a byte). One rate for all, the smallest seen, learnt from the open list, once
-  /// predicted 17 ms for a 136-ms re-hash of 4 M states and overran a 10-s limit by 117 ms.
-  /// The largest rate seen is kept: a part may mix both kinds (the OMPL bridge's problem
-  /// holds a vertex table and a tree vector), and a prediction too high only ends the
-  /// search a reallocation early, where one too low overruns the limit.
+  /// Learns a part's cost per byte from a timed expansion that grew it alone (the bound is
+  /// reached only now and then, so most timed expansions grew nothing). Per part, because the
+  /// costs differ: the open list doubles by one memmove, a hash table re-places its slots. One
+  /// rate for all, the smallest seen, learnt from the open list, once predicted 17 ms for a
+  /// 136-ms re-hash of 4 M states and overran a 10-s limit by 117 ms. The largest rate seen is
+  /// kept: a part may mix both kinds (the OMPL bridge's problem holds a vertex table and a
+  /// tree vector), and a prediction too high only ends the search a reallocation early, where
+  /// one too low overruns the limit. Growths from 4 MiB on count: measured, they cost as much
+  /// per byte as the large ones (4-8 MiB re-hashes 5 ns a byte), and learning from them
+  /// means the first large one is predicted from this search's own figures.
   void calibrate(const Parts& held_before, Clock::duration took) {
     const Parts after = partBytes();
     int grown = -1;
@@ -178,13 +179,13 @@ class Search {
     for (int part = 0; part < kParts; ++part) {
       const std::uint64_t grew =
           after[part] > held_before[part] ? after[part] - held_before[part] : 0;
-      if (grew >= kCalibratingGrowthBytes && grown < 0) {
+      if (grew >= kTimedGrowthBytes && grown < 0) {
         grown = part;
       } else {
         others += grew;
       }
     }
-    if (grown < 0 || others >= kCalibratingGrowthBytes / 8) return;
+    if (grown < 0 || others >= kTimedGrowthBytes / 8) return;
     const double rate = std::chrono::duration<double>(took).count() /
                         static_cast<double>(after[grown] - held_before[grown]);
     double& known = seconds_per_byte_[grown];

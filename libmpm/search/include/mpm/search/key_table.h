@@ -88,7 +88,7 @@ class KeyTable {
       return index;
     }
     const std::uint64_t hash = mix(key);
-    const auto tag = static_cast<std::uint32_t>(hash >> 32);
+    const auto tag = static_cast<std::uint32_t>(hash);
     std::size_t i = static_cast<std::size_t>(hash) & mask_;
     while (true) {
       const Slot& slot = slots_[i];
@@ -104,10 +104,11 @@ class KeyTable {
     const auto index = static_cast<std::uint32_t>(records_.size());
     records_.push_back(Record::fresh(key));
     if (2 * records_.size() > slots_.size()) {
-      grow();  // re-places every record, the new one included
-    } else {
-      slots_[i] = Slot{index, tag};
+      grow();
+      i = static_cast<std::size_t>(hash) & mask_;
+      while (slots_[i].index != kNone) i = (i + 1) & mask_;
     }
+    slots_[i] = Slot{index, tag};
     return index;
   }
 
@@ -144,7 +145,7 @@ class KeyTable {
  private:
   struct Slot {
     std::uint32_t index;  ///< kNone if empty
-    std::uint32_t tag;    ///< high hash bits: most mismatches are rejected without a record read
+    std::uint32_t tag;    ///< low hash bits: most mismatches are rejected without a record read
   };
 
   /// splitmix64's finalizer: lattice keys are packed small integers whose low bits alone
@@ -158,15 +159,24 @@ class KeyTable {
     return x;
   }
 
+  /// Doubles the slots, re-placing the old slots in their order rather than the records in
+  /// theirs. A slot's home in the new array is its home in the old one or that plus the old
+  /// size, so the writes run through the new array as two streams instead of landing at
+  /// random: measured on a 4-link search, re-placing 4 M records by record order took
+  /// 160-175 ms (a cache miss each), a stall that no clock poll can interrupt. The tag holds
+  /// the low 32 hash bits, the home, for every array of up to 2^32 slots; the 2^33-slot array
+  /// that a table of more than 2^31 records needs hashes its keys again.
   void grow() {
-    const std::size_t slots = 2 * slots_.size();
-    slots_.assign(slots, Slot{kNone, 0});
-    mask_ = slots - 1;
-    for (std::size_t n = 0; n < records_.size(); ++n) {
-      const std::uint64_t hash = mix(records_[n].key);
-      std::size_t i = static_cast<std::size_t>(hash) & mask_;
+    std::vector<Slot, LargePageAllocator<Slot>> old(2 * slots_.size(), Slot{kNone, 0});
+    old.swap(slots_);
+    mask_ = slots_.size() - 1;
+    const bool tag_is_home = mask_ <= std::numeric_limits<std::uint32_t>::max();
+    for (const Slot& slot : old) {
+      if (slot.index == kNone) continue;
+      std::size_t i = tag_is_home ? slot.tag & mask_
+                                  : static_cast<std::size_t>(mix(records_[slot.index].key)) & mask_;
       while (slots_[i].index != kNone) i = (i + 1) & mask_;
-      slots_[i] = Slot{static_cast<std::uint32_t>(n), static_cast<std::uint32_t>(hash >> 32)};
+      slots_[i] = slot;
     }
   }
 
