@@ -14,6 +14,7 @@
 // the first stays on small pages, so a short search only backs the few it touches.
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -27,6 +28,40 @@
 #endif
 
 namespace mpm {
+
+namespace detail {
+
+/// Up to four freed 2-MiB chunks, shared by every ChunkedVector in the process. A search
+/// maps its tables' first chunks anew, and the kernel backs each of their small pages with
+/// a fault when it is first written: perf showed 8 % of the 2-link hard set's time
+/// (27 k expansions a task, about 300 faults) in those faults. Chunks handed back here
+/// are already backed, and a chunk's old contents do not matter (records are written
+/// before they are read). The cost: up to 8 MiB the process keeps after its searches.
+class SpareChunks {
+ public:
+  static constexpr int kSlots = 4;
+  /// A spare chunk, or null.
+  static void* take() {
+    for (auto& slot : slots_) {
+      if (slot.load(std::memory_order_relaxed) == nullptr) continue;
+      if (void* p = slot.exchange(nullptr, std::memory_order_acquire)) return p;
+    }
+    return nullptr;
+  }
+  /// Keeps `chunk` if a slot is free; false if the caller must release it.
+  static bool give(void* chunk) {
+    for (auto& slot : slots_) {
+      void* empty = nullptr;
+      if (slot.compare_exchange_strong(empty, chunk, std::memory_order_release)) return true;
+    }
+    return false;
+  }
+
+ private:
+  static inline std::atomic<void*> slots_[kSlots] = {};
+};
+
+}  // namespace detail
 
 template <class T>
 class ChunkedVector {
@@ -76,9 +111,11 @@ class ChunkedVector {
   /// Chunks are mapped and unmapped directly, not taken from malloc: malloc keeps freed
   /// blocks of this size in its heap, so a process that ran one large search would go on
   /// holding its memory (measured: peak RSS 969 MB instead of 806 MB over 30 4-link tasks),
-  /// and a huge-page-advised block reused from the heap is already backed in full.
+  /// and a huge-page-advised block reused from the heap is already backed in full. A few
+  /// freed chunks are kept for the next vector instead (SpareChunks).
   struct Unmap {
     void operator()(T* p) const {
+      if (detail::SpareChunks::give(p)) return;
 #if defined(__linux__)
       ::munmap(p, kChunkBytes);
 #else
@@ -89,7 +126,9 @@ class ChunkedVector {
 
   void addChunk() {
     const bool huge = !chunks_.empty();
-    std::unique_ptr<T, Unmap> chunk(static_cast<T*>(map(huge)));  // unmapped if push throws
+    void* spare = detail::SpareChunks::take();
+    std::unique_ptr<T, Unmap> chunk(
+        static_cast<T*>(spare ? spare : map(huge)));  // freed if push throws
     chunks_.push_back(std::move(chunk));
   }
 
