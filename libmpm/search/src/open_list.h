@@ -32,23 +32,36 @@ static_assert(sizeof(OpenEntry) == 32, "the documented memory figures assume 32 
 /// the whole f = f* plateau of an open grid); then the later push (LIFO, which follows one
 /// branch down a plateau rather than interleaving branches). seq is unique, so two distinct
 /// entries are never tied and the expansion order is fully deterministic.
+///
+/// Written without branches (every comparison made, combined with & and |; f and g are never
+/// NaN): which child of a heap entry goes first is a coin toss that a branch predictor loses
+/// half the time, and perf put most of a 2-link search's heap time on those mispredictions.
 inline bool popsBefore(const OpenEntry& a, const OpenEntry& b) {
-  if (a.f != b.f) return a.f < b.f;
-  if (a.g != b.g) return a.g > b.g;
-  return a.seq > b.seq;
+  const bool f_less = a.f < b.f;
+  const bool f_equal = a.f == b.f;
+  const bool g_more = a.g > b.g;
+  const bool g_equal = a.g == b.g;
+  const bool seq_more = a.seq > b.seq;
+  return f_less | (f_equal & (g_more | (g_equal & seq_more)));
 }
 
 /// The heap is 1-based (slot 0 is a dummy) on 64-byte-aligned storage (LargePageAllocator), so the
 /// two children 2i and 2i + 1 of any entry share one cache line: a pop walking down a heap far
 /// larger than the cache takes one miss per level instead of up to two. Measured on a 1000x1000
 /// grid search with a 2M-entry open list: about 35% less time per search than 0-based.
+///
+/// In front of the heap sits one entry that pops before every entry in it, when there is one.
+/// A push that would pop before everything (the front included) takes that place, moving
+/// the old front into the heap; the next pop then takes it without touching the heap. Along
+/// a lattice plateau this is the common case: the successor one step nearer the goal has the
+/// same f and a larger g than anything open. The order is exactly the heap's.
 class OpenList {
  public:
   OpenList() { heap_.resize(1); }
 
   void reserve(std::size_t n) { heap_.reserve(n + 1); }
-  bool empty() const { return heap_.size() == 1; }
-  std::size_t size() const { return heap_.size() - 1; }
+  bool empty() const { return !has_front_ && heap_.size() == 1; }
+  std::size_t size() const { return heap_.size() - 1 + (has_front_ ? 1 : 0); }
   std::size_t bytes() const { return heap_.capacity() * sizeof(OpenEntry); }
   /// At most how much more memory `extra` more entries take at the peak of a doubling
   /// (old and new buffer at once).
@@ -58,9 +71,34 @@ class OpenList {
                : 0;
   }
   /// Precondition: !empty().
-  const OpenEntry& top() const { return heap_[1]; }
+  const OpenEntry& top() const { return has_front_ ? front_ : heap_[1]; }
 
   void push(const OpenEntry& entry) {
+    if (has_front_) {
+      if (!popsBefore(entry, front_)) {
+        pushHeap(entry);
+        return;
+      }
+      pushHeap(front_);
+    } else if (heap_.size() > 1 && !popsBefore(entry, heap_[1])) {
+      pushHeap(entry);
+      return;
+    }
+    front_ = entry;
+    has_front_ = true;
+  }
+
+  /// Removes and returns the first entry. Precondition: !empty().
+  OpenEntry pop() {
+    if (has_front_) {
+      has_front_ = false;
+      return front_;
+    }
+    return popHeap();
+  }
+
+ private:
+  void pushHeap(const OpenEntry& entry) {
     // Sift a hole up instead of swapping: one copy per level instead of three.
     std::size_t i = heap_.size();
     heap_.push_back(entry);
@@ -73,8 +111,8 @@ class OpenList {
     heap_[i] = entry;
   }
 
-  /// Removes and returns the first entry. Precondition: !empty().
-  OpenEntry pop() {
+  /// Removes and returns the heap's first entry. Precondition: the heap is not empty.
+  OpenEntry popHeap() {
     const OpenEntry first = heap_[1];
     const OpenEntry last = heap_.back();
     heap_.pop_back();
@@ -86,11 +124,15 @@ class OpenList {
     // comparisons per level.
     std::size_t hole = 1;
     std::size_t child = 2;
-    while (child <= n) {
-      if (child < n && popsBefore(heap_[child + 1], heap_[child])) ++child;
+    while (child < n) {  // both children exist
+      child += popsBefore(heap_[child + 1], heap_[child]);
       heap_[hole] = heap_[child];
       hole = child;
       child = 2 * hole;
+    }
+    if (child == n) {  // an only child, the last entry
+      heap_[hole] = heap_[child];
+      hole = child;
     }
     while (hole > 1) {
       const std::size_t parent = hole / 2;
@@ -102,8 +144,9 @@ class OpenList {
     return first;
   }
 
- private:
   std::vector<OpenEntry, LargePageAllocator<OpenEntry>> heap_;
+  OpenEntry front_{};
+  bool has_front_ = false;
 };
 
 }  // namespace mpm::detail
