@@ -37,6 +37,7 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
     if (!lattice_.contains(cfg->config)) {
       throw std::invalid_argument("the goal configuration is not on the lattice");
     }
+    goal_key_ = lattice_.encode(cfg->config, 0);
     const std::size_t joints = PrefixDistance::jointsFor(lattice_, options_.prefix_cells);
     if (options_.prefix_heuristic && checker_.checksPrefixes() && joints > 0) {
       prefix_.emplace(lattice_, checker_, cfg->config, joints);
@@ -71,8 +72,10 @@ std::uint32_t LatticeProblem::vertex(const int* config) {
 
 bool LatticeProblem::checkConfiguration(const double* q) { return !checker_.isColliding(q); }
 
-bool LatticeProblem::isFree(const int* config) {
-  Vertex& v = vertices_[vertex(config)];
+bool LatticeProblem::isFree(const int* config) { return isFree(vertex(config), config); }
+
+bool LatticeProblem::isFree(std::uint32_t index, const int* config) {
+  Vertex& v = vertices_[index];
   if (v.status == kUnknown) {
     for (std::size_t i = 0; i < lattice_.dof(); ++i) q_[i] = lattice_.toRadians(i, config[i]);
     v.status = checkConfiguration(q_.data()) ? kFree : kColliding;
@@ -81,8 +84,11 @@ bool LatticeProblem::isFree(const int* config) {
 }
 
 bool LatticeProblem::isMoveFree(const int* config, int action) {
+  return isMoveFree(vertex(config), config, action);
+}
+
+bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action) {
   const std::uint32_t bit = std::uint32_t{1} << action;
-  const std::uint32_t v = vertex(config);
   if (vertices_[v].edges_checked & bit) return (vertices_[v].edges_free & bit) != 0;
   const std::size_t dof = lattice_.dof();
   std::copy(config, config + dof, scratch2_.begin());
@@ -115,7 +121,7 @@ bool LatticeProblem::isMoveFree(const int* config, int action) {
       vertices_[end].status = kFree;
     } else {
       // The end first: its result is shared by every edge that meets there.
-      free = isFree(scratch2_.data());
+      free = isFree(end, scratch2_.data());
       // Then the samples between, coarse to fine (t with the largest power of two first):
       // a collision is usually found sooner than from one end, and the answer is the same.
       for (std::size_t i = 0; i < dof; ++i) q_[i] = lattice_.toRadians(i, config[i]);
@@ -146,6 +152,7 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
   int* config = expanded_config_.data();
   lattice_.decode(state, config);
   expanded_ = state;
+  expanded_vertex_ = vertex(config);
   const int none = lattice_.noAction();
   const int prev = keep_action_ ? lattice_.previousAction(state) : none;
   for (int a = 0; a < lattice_.numActions(); ++a) {
@@ -165,7 +172,9 @@ bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
   // known without decoding either end.
   if (from == expanded_) {
     for (int a = 0; a < lattice_.numActions(); ++a) {
-      if (expanded_successor_[a] == to) return isMoveFree(expanded_config_.data(), a);
+      if (expanded_successor_[a] == to) {
+        return isMoveFree(expanded_vertex_, expanded_config_.data(), a);
+      }
     }
   }
   lattice_.decode(from, scratch_.data());
@@ -191,10 +200,10 @@ double LatticeProblem::goalDistance(const int* config) {
 }
 
 bool LatticeProblem::isGoal(StateKey state) {
-  lattice_.decode(state, scratch_.data());
-  if (const auto* cfg = std::get_if<ConfigurationGoal>(&goal_)) {
-    return std::equal(cfg->config.begin(), cfg->config.end(), scratch_.begin());
+  if (std::holds_alternative<ConfigurationGoal>(goal_)) {
+    return lattice_.configurationKey(state) == goal_key_;
   }
+  lattice_.decode(state, scratch_.data());
   if (goal_set_) return goal_set_->isGoal(scratch_.data());  // the same test, tabulated
   return goalDistance(scratch_.data()) <= std::get<EndEffectorGoal>(goal_).tolerance;
 }

@@ -98,6 +98,10 @@ class LatticeProblem : public SearchProblem {
   static_assert(sizeof(Vertex) == 16, "the documented memory figures assume 16 bytes");
   /// The index of `config`'s record (stable; a reference is not, across an insertion).
   std::uint32_t vertex(const int* config);
+  /// isFree and isMoveFree for a configuration whose record index is known: the eager
+  /// search checks every edge of the state it expands, whose record successors() looked up.
+  bool isFree(std::uint32_t index, const int* config);
+  bool isMoveFree(std::uint32_t index, const int* config, int action);
   bool checkConfiguration(const double* q);
 
   const Lattice& lattice_;
@@ -111,6 +115,8 @@ class LatticeProblem : public SearchProblem {
   /// (kNoKey where the move leaves the range), for isEdgeValid.
   static constexpr StateKey kNoKey = ~StateKey{0};
   StateKey expanded_ = kNoKey;
+  std::uint32_t expanded_vertex_ = 0;  ///< its record
+  StateKey goal_key_ = 0;              ///< a cfg goal's configuration, encoded with no action
   std::vector<int> expanded_config_;
   std::array<StateKey, 32> expanded_successor_{};
   std::vector<double> q_;
