@@ -155,16 +155,25 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
   expanded_vertex_ = vertex(config);
   const int none = lattice_.noAction();
   const int prev = keep_action_ ? lattice_.previousAction(state) : none;
+  // Written field by field into room made first: a Successor built on the stack and pushed
+  // was stored as two 8-byte halves and reloaded as one 16-byte copy, which the CPU cannot
+  // forward from its store buffer (perf: half of this function's time on that stall).
+  const std::size_t begin = out.size();
+  out.resize(begin + static_cast<std::size_t>(lattice_.numActions()));
+  Successor* next = out.data() + begin;
   for (int a = 0; a < lattice_.numActions(); ++a) {
     const int i = Lattice::actionJoint(a);
     const int saved = config[i];
     expanded_successor_[a] = kNoKey;
     if (lattice_.applyAction(config, a)) {
       expanded_successor_[a] = stateKey(config, a);
-      out.push_back({expanded_successor_[a], options_.cost.cost(a, prev, none)});
+      next->state = expanded_successor_[a];
+      next->cost = options_.cost.cost(a, prev, none);
+      ++next;
       config[i] = saved;
     }
   }
+  out.resize(static_cast<std::size_t>(next - out.data()));
 }
 
 bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
