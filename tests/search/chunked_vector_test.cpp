@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace mpm {
 namespace {
@@ -53,6 +55,52 @@ TEST(ChunkedVector, CountsTheFirstChunkByPagesAndTheOthersWhole) {
   // Room for the rest of the second chunk costs nothing more; one past it, a chunk.
   EXPECT_LT(v.growthBytes(V::kChunk - 1), V::kChunkBytes);
   EXPECT_GE(v.growthBytes(V::kChunk), V::kChunkBytes);
+}
+
+/// Takes every spare chunk out, so that a test sees only its own; hands them back after.
+class NoSpareChunks {
+ public:
+  NoSpareChunks() {
+    while (void* p = detail::SpareChunks::take()) taken_.push_back(p);
+  }
+  ~NoSpareChunks() {
+    while (detail::SpareChunks::take() != nullptr) {
+    }
+    for (void* p : taken_) detail::SpareChunks::give(p);
+  }
+
+ private:
+  std::vector<void*> taken_;
+};
+
+TEST(SpareChunks, KeepsAtMostFourAndHandsEachBackOnce) {
+  NoSpareChunks clean;
+  char chunks[5];
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(detail::SpareChunks::give(&chunks[i]));
+  EXPECT_FALSE(detail::SpareChunks::give(&chunks[4])) << "the fifth is the caller's to free";
+  std::vector<void*> back;
+  while (void* p = detail::SpareChunks::take()) back.push_back(p);
+  std::sort(back.begin(), back.end());
+  EXPECT_EQ(back, (std::vector<void*>{&chunks[0], &chunks[1], &chunks[2], &chunks[3]}));
+}
+
+TEST(ChunkedVector, TheNextVectorReusesAFreedChunk) {
+  NoSpareChunks clean;
+  const Record* freed = nullptr;
+  {
+    ChunkedVector<Record> a;
+    a.push_back(Record{1, 1.0, 1, 1});
+    freed = &a[0];
+  }
+  // Kept, not unmapped: and while it stays mapped, no new mapping can have its address.
+  void* spare = detail::SpareChunks::take();
+  ASSERT_EQ(spare, static_cast<const void*>(freed));
+  ASSERT_TRUE(detail::SpareChunks::give(spare));
+  ChunkedVector<Record> b;
+  b.push_back(Record{2, 2.0, 2, 2});
+  EXPECT_EQ(&b[0], freed) << "the chunk already backed by the kernel, not a new mapping";
+  EXPECT_EQ(b[0].key, 2u);
+  EXPECT_EQ(b.bytes(), ChunkedVector<Record>::kPageBytes + sizeof(void*)) << "counted as before";
 }
 
 }  // namespace

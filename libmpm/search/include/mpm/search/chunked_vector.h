@@ -36,7 +36,9 @@ namespace detail {
 /// a fault when it is first written: perf showed 8 % of the 2-link hard set's time
 /// (27 k expansions a task, about 300 faults) in those faults. Chunks handed back here
 /// are already backed, and a chunk's old contents do not matter (records are written
-/// before they are read). The cost: up to 8 MiB the process keeps after its searches.
+/// before they are read). The cost: up to 8 MiB the process keeps after its searches. A
+/// spare may become another vector's first chunk whatever it was before (huge-page advised
+/// or not); bytes() still counts a first chunk by the pages its records reach.
 class SpareChunks {
  public:
   static constexpr int kSlots = 4;
