@@ -152,7 +152,7 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
   int* config = expanded_config_.data();
   lattice_.decode(state, config);
   expanded_ = state;
-  expanded_vertex_ = vertex(config);
+  expanded_vertex_ = kNoVertex;  // looked up by the first isEdgeValid from it, if any
   const int none = lattice_.noAction();
   const int prev = keep_action_ ? lattice_.previousAction(state) : none;
   // Written field by field into room made first: a Successor built on the stack and pushed
@@ -182,6 +182,7 @@ bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
   if (from == expanded_) {
     for (int a = 0; a < lattice_.numActions(); ++a) {
       if (expanded_successor_[a] == to) {
+        if (expanded_vertex_ == kNoVertex) expanded_vertex_ = vertex(expanded_config_.data());
         return isMoveFree(expanded_vertex_, expanded_config_.data(), a);
       }
     }

@@ -115,8 +115,11 @@ class LatticeProblem : public SearchProblem {
   /// (kNoKey where the move leaves the range), for isEdgeValid.
   static constexpr StateKey kNoKey = ~StateKey{0};
   StateKey expanded_ = kNoKey;
-  std::uint32_t expanded_vertex_ = 0;  ///< its record
-  StateKey goal_key_ = 0;              ///< a cfg goal's configuration, encoded with no action
+  /// Its record, once an edge from it is checked: Lazy A* checks edges from the states it
+  /// pops, not from the one it expanded last, and need not pay the look-up.
+  static constexpr std::uint32_t kNoVertex = ~std::uint32_t{0};
+  std::uint32_t expanded_vertex_ = kNoVertex;
+  StateKey goal_key_ = 0;  ///< a cfg goal's configuration, encoded with no action
   std::vector<int> expanded_config_;
   std::array<StateKey, 32> expanded_successor_{};
   std::vector<double> q_;
