@@ -1,5 +1,6 @@
 #pragma once
-// The open list: a binary min-heap over a flat vector of 32-byte POD entries.
+// The open list: buckets for whole-number f and g, a binary min-heap for the rest, over
+// 32-byte POD entries.
 //
 // Duplicates with lazy deletion rather than decrease-key: the lazy variant needs several
 // entries per state anyway (one per unchecked parent, any of which may turn out invalid),
@@ -14,6 +15,7 @@
 #include <new>
 #include <vector>
 
+#include "bucket_queue.h"
 #include "mpm/search/large_page_allocator.h"
 
 namespace mpm::detail {
@@ -45,43 +47,52 @@ inline bool popsBefore(const OpenEntry& a, const OpenEntry& b) {
   return f_less | (f_equal & (g_more | (g_equal & seq_more)));
 }
 
+/// Entries whose f and g are whole numbers in range wait in a BucketQueue (bucket_queue.h),
+/// the others in a binary heap; a pop takes whichever front pops first, so the order is
+/// popsBefore's whatever the mix.
+///
 /// The heap is 1-based (slot 0 is a dummy) on 64-byte-aligned storage (LargePageAllocator), so the
 /// two children 2i and 2i + 1 of any entry share one cache line: a pop walking down a heap far
 /// larger than the cache takes one miss per level instead of up to two. Measured on a 1000x1000
 /// grid search with a 2M-entry open list: about 35% less time per search than 0-based.
 ///
-/// In front of the heap sits one entry that pops before every entry in it, when there is one.
-/// A push that would pop before everything (the front included) takes that place, moving
-/// the old front into the heap; the next pop then takes it without touching the heap. Along
-/// a lattice plateau this is the common case: the successor one step nearer the goal has the
-/// same f and a larger g than anything open. The order is exactly the heap's.
+/// In front of both sits one entry that pops before every other, when there is one. A push
+/// that would pop before everything (the front included) takes that place, moving the old
+/// front back; the next pop then takes it without touching the heap or the buckets. Along a
+/// lattice plateau this is the common case: the successor one step nearer the goal has the
+/// same f and a larger g than anything open. (Measured with the buckets: sending whole-number
+/// entries straight to them instead made 2-link searches 4 % slower.)
 class OpenList {
  public:
   OpenList() { heap_.resize(1); }
 
-  void reserve(std::size_t n) { heap_.reserve(n + 1); }
-  bool empty() const { return !has_front_ && heap_.size() == 1; }
-  std::size_t size() const { return heap_.size() - 1 + (has_front_ ? 1 : 0); }
-  std::size_t bytes() const { return heap_.capacity() * sizeof(OpenEntry); }
+  void reserve(std::size_t n) {
+    heap_.reserve(n + 1);
+    buckets_.reserve(n);
+  }
+  bool empty() const { return !has_front_ && backEmpty(); }
+  std::size_t size() const { return heap_.size() - 1 + buckets_.size() + (has_front_ ? 1 : 0); }
+  std::size_t bytes() const { return heap_.capacity() * sizeof(OpenEntry) + buckets_.bytes(); }
   /// At most how much more memory `extra` more entries take at the peak of a doubling
-  /// (old and new buffer at once).
+  /// (old and new buffer at once), wherever they go.
   std::size_t growthBytes(std::size_t extra) const {
-    return heap_.size() + extra > heap_.capacity()
-               ? 2 * std::max(heap_.capacity(), extra) * sizeof(OpenEntry)
-               : 0;
+    const std::size_t heap = heap_.size() + extra > heap_.capacity()
+                                 ? 2 * std::max(heap_.capacity(), extra) * sizeof(OpenEntry)
+                                 : 0;
+    return heap + buckets_.growthBytes(extra);
   }
   /// Precondition: !empty().
-  const OpenEntry& top() const { return has_front_ ? front_ : heap_[1]; }
+  OpenEntry top() const { return has_front_ ? front_ : backTop(); }
 
   void push(const OpenEntry& entry) {
     if (has_front_) {
       if (!popsBefore(entry, front_)) {
-        pushHeap(entry);
+        pushBack(entry);
         return;
       }
-      pushHeap(front_);
-    } else if (heap_.size() > 1 && !popsBefore(entry, heap_[1])) {
-      pushHeap(entry);
+      pushBack(front_);
+    } else if (!backEmpty() && !popsBefore(entry, backTop())) {
+      pushBack(entry);
       return;
     }
     front_ = entry;
@@ -94,10 +105,30 @@ class OpenList {
       has_front_ = false;
       return front_;
     }
-    return popHeap();
+    return bucketsFirst() ? fromBuckets(buckets_.pop()) : popHeap();
   }
 
  private:
+  static OpenEntry fromBuckets(const BucketQueue::Front& e) {
+    return OpenEntry{static_cast<double>(e.f), static_cast<double>(e.g), e.seq, e.state, e.parent};
+  }
+  bool backEmpty() const { return heap_.size() == 1 && buckets_.empty(); }
+  /// Whether the buckets hold the first entry behind the front slot. Precondition: !backEmpty().
+  bool bucketsFirst() const {
+    if (buckets_.empty()) return false;
+    return heap_.size() == 1 || popsBefore(fromBuckets(buckets_.front()), heap_[1]);
+  }
+  /// Precondition: !backEmpty().
+  OpenEntry backTop() const { return bucketsFirst() ? fromBuckets(buckets_.front()) : heap_[1]; }
+
+  void pushBack(const OpenEntry& entry) {
+    if (BucketQueue::fits(entry.f, entry.g)) {
+      buckets_.push(entry.f, entry.g, entry.seq, entry.state, entry.parent);
+    } else {
+      pushHeap(entry);
+    }
+  }
+
   void pushHeap(const OpenEntry& entry) {
     // Sift a hole up instead of swapping: one copy per level instead of three.
     std::size_t i = heap_.size();
@@ -145,6 +176,7 @@ class OpenList {
   }
 
   std::vector<OpenEntry, LargePageAllocator<OpenEntry>> heap_;
+  BucketQueue buckets_;
   OpenEntry front_{};
   bool has_front_ = false;
 };
