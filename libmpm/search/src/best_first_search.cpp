@@ -36,9 +36,11 @@ using detail::StateTable;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::uint64_t kNoMemoryLimit = std::numeric_limits<std::uint64_t>::max();
 
-/// One edge check in this many is timed (SearchStats::time_edge_checks_ms).
-constexpr std::uint64_t kEdgeTimingSample = 16;
+/// One edge check in this many is timed (SearchStats::time_edge_checks_ms): a clock read
+/// costs 25-50 ns in a VM, and 2-link edges are checked in about 100.
+constexpr std::uint64_t kEdgeTimingSample = 64;
 
 /// Enough that small searches never reallocate, small enough (~80 KB) to be free to zero.
 constexpr std::size_t kInitialStates = 1024;
@@ -78,8 +80,6 @@ class Search {
  public:
   Search(SearchProblem& problem, const SearchOptions& options)
       : problem_(problem), options_(options), table_(kInitialStates, problem.keyBound()) {
-    // Kept apart from options.stop, which is asked at every expansion.
-    past_deadline_ = pollDeadline(options);
     open_.reserve(kInitialStates);
     successors_.reserve(64);
     successor_nodes_.reserve(64);
@@ -127,18 +127,23 @@ class Search {
       }
       // Cheap deterministic checks first, the user's callback (typically a clock) last.
       if (stats_.expansions >= options_.max_expansions) return SearchStatus::kExpansionLimit;
-      const std::uint64_t held = bytes();
-      stats_.memory_bytes = std::max(stats_.memory_bytes, held);
-      // Also stop if the expansion could grow a container past the limit: the limit then
-      // bounds what the search ever holds, not only what it held at the last check.
-      const Parts growth_parts = partGrowth();
+      // Without a limit or a deadline nothing below needs the sizes (the peak is the final
+      // size: no container shrinks), and asking the problem costs two virtual calls.
+      const bool limited = options_.max_memory_bytes != kNoMemoryLimit;
+      const Parts growth_parts = limited || options_.deadline ? partGrowth() : Parts{};
       const std::uint64_t growth =
           growth_parts[kStates] + growth_parts[kOpen] + growth_parts[kProblem];
-      if (held > options_.max_memory_bytes || held + growth > options_.max_memory_bytes) {
-        return SearchStatus::kMemoryLimit;
+      if (limited) {
+        const std::uint64_t held = bytes();
+        stats_.memory_bytes = std::max(stats_.memory_bytes, held);
+        // Also stop if the expansion could grow a container past the limit: the limit then
+        // bounds what the search ever holds, not only what it held at the last check.
+        if (held > options_.max_memory_bytes || held + growth > options_.max_memory_bytes) {
+          return SearchStatus::kMemoryLimit;
+        }
       }
       if (options_.stop && options_.stop()) return SearchStatus::kTimeout;
-      if (past_deadline_ && past_deadline_()) return SearchStatus::kTimeout;
+      if (pastDeadline()) return SearchStatus::kTimeout;
       if (growth < kTimedGrowthBytes || !options_.deadline) {
         if (!expand(state)) return SearchStatus::kMemoryLimit;
         continue;
@@ -287,6 +292,13 @@ class Search {
     }
   }
 
+  /// The deadline, read every kStopPollInterval expansions (pollEvery's rule, inlined: a
+  /// std::function called at every expansion was 1 % of a 2-link search).
+  bool pastDeadline() {
+    if (!options_.deadline || deadline_polls_++ % kStopPollInterval != 0) return false;
+    return Clock::now() >= *options_.deadline;
+  }
+
   bool edgeValid(StateKey from, StateKey to) {
     // The first calls all timed, then one in kEdgeTimingSample, scaled up at the end.
     if (stats_.edge_evaluations++ % kEdgeTimingSample != 0 &&
@@ -330,7 +342,7 @@ class Search {
   std::vector<std::uint32_t> successor_nodes_;
   std::uint64_t closed_ = 0;
   std::uint32_t goal_ = kNoNode;
-  std::function<bool()> past_deadline_;            // options_.deadline, polled
+  unsigned deadline_polls_ = 0;
   std::array<double, kParts> seconds_per_byte_{};  // per part, largest timed; 0 before one
   Clock::duration edge_check_time_{0};
   std::uint64_t timed_edges_ = 0;
