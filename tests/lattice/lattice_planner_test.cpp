@@ -24,6 +24,7 @@ struct Case {
   bool xy;
   double smoothness;  // < 0: unit cost
   int trials;
+  int checks = 4;  // per step; at 1 a move is free iff its end is (isEdgeValid's shortcut)
 };
 
 class MatchesBruteForce : public ::testing::TestWithParam<Case> {};
@@ -32,7 +33,8 @@ class MatchesBruteForce : public ::testing::TestWithParam<Case> {};
 // it, and "no path" comes exactly when Dijkstra finds none.
 TEST_P(MatchesBruteForce, OnRandomToyWorlds) {
   const Case c = GetParam();
-  std::mt19937 rng(1000 * c.links + c.units + (c.xy ? 7 : 0));
+  std::mt19937 rng(1000 * c.links + c.units + (c.xy ? 7 : 0) +
+                   (c.checks == 4 ? 0 : 100 * c.checks));
   const CostModel cost = c.smoothness < 0 ? CostModel::unit() : CostModel::smooth(c.smoothness);
   const Lattice lattice(c.units, test::toyJointRanges(c.links));
   int solved = 0, unsolved = 0;
@@ -59,13 +61,13 @@ TEST_P(MatchesBruteForce, OnRandomToyWorlds) {
       task.goal = ConfigurationGoal{goal};
       is_goal = [goal](const LatticeConfig& q) { return q == goal; };
     }
-    const BruteForceWorld w = worldOf(lattice, 4, cost);
+    const BruteForceWorld w = worldOf(lattice, c.checks, cost);
     const auto optimal = test::bruteForceCost(arm, w, task.start, is_goal);
 
     for (double weight : {1.0, 1.5, 3.0}) {
       for (bool lazy : {false, true}) {
         LatticePlannerOptions options;
-        options.problem.checks_per_step = 4;
+        options.problem.checks_per_step = c.checks;
         options.problem.cost = cost;
         options.search.weight = weight;
         options.search.lazy = lazy;
@@ -95,7 +97,10 @@ TEST_P(MatchesBruteForce, OnRandomToyWorlds) {
 INSTANTIATE_TEST_SUITE_P(Lattice, MatchesBruteForce,
                          ::testing::Values(Case{2, 64, false, -1, 12}, Case{2, 64, false, 0.5, 8},
                                            Case{2, 64, true, -1, 12}, Case{2, 32, true, 1.0, 8},
-                                           Case{3, 16, false, -1, 6}, Case{3, 16, true, 0.5, 4}));
+                                           Case{3, 16, false, -1, 6}, Case{3, 16, true, 0.5, 4},
+                                           Case{2, 64, false, -1, 12, 1},
+                                           Case{2, 32, true, 1.0, 8, 1},
+                                           Case{3, 16, false, -1, 6, 1}));
 
 // The heuristics are consistent on every edge of a whole lattice: h(s) <= c(s, s') + h(s').
 TEST(LatticeProblem, HeuristicsAreConsistentEverywhere) {

@@ -177,6 +177,15 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
 }
 
 bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
+  // At one check per step a move's only sample is its end (its start is free: the search
+  // reached it by a free move, or it is the start), so a move is free iff its end is: one
+  // look-up of the end, none of the start and no edge bits (isMoveFree's answer, cheaper).
+  if (options_.checks_per_step == 1) {
+    const std::uint32_t end = vertices_.findOrInsert(lattice_.configurationKey(to));
+    if (vertices_[end].status != kUnknown) return vertices_[end].status == kFree;
+    lattice_.decode(to, scratch2_.data());
+    return isFree(end, scratch2_.data());
+  }
   // The eager search checks the edges of the state it has just expanded: their actions are
   // known without decoding either end.
   if (from == expanded_) {
