@@ -103,16 +103,19 @@ bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action) 
     // Conservative advancement: the checker may certify that the moving joint can turn some
     // way from the start (free: it was reached by a free move, or is the start) without a
     // contact. Every sample closer than that is free, and so is the whole move if it is
-    // shorter; the margin covers the rounding of the sample angles. Beyond two steps the
-    // answer does not matter (the horizon lets the checker stop there). Not asked when the
-    // end is known to collide.
+    // shorter; the margin covers the rounding of the sample angles. Beyond one step (and the
+    // margin) the answer does not matter: the horizon lets the checker stop there, and pairs
+    // farther apart than it need no distance (a horizon of two steps made clearance queries
+    // 40 % of a 2-link search at 8 checks per step). Not asked when the end is known to
+    // collide.
     constexpr double kMargin = 1.0 + 1e-9;
-    std::array<double, 15> reach{};  // the constructor allows at most 15 joints
+    constexpr double kHorizon = 1.01;  // steps: certifies a whole move (> kMargin)
+    std::array<double, 15> reach{};    // the constructor allows at most 15 joints
     // Nor at one check per step: the only sample is then the end, checked once for all the
     // edges that meet there, and a clearance query costs several checks.
     if (end_status != kColliding && c > 1) {
       for (std::size_t i = 0; i < dof; ++i) q_[i] = lattice_.toRadians(i, config[i]);
-      checker_.jointClearance(q_.data(), 2.0 * delta, reach.data());
+      checker_.jointClearance(q_.data(), kHorizon * delta, reach.data());
     }
     const double certified = reach[joint] / kMargin;
     if (end_status == kColliding) {
