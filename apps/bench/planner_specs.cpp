@@ -80,18 +80,34 @@ class WithAnySpaceInformedSampling : public P {
   }
 };
 
-// OMPL 1.5.2's BIT* reports "current free states" and "current graph vertices" by walking
-// its nearest-neighbour trees, and Benchmark samples progress properties from another thread
-// while solve() rebuilds those trees: the walk reads freed nodes (a segfault under ASan in CI,
-// 2026-12-18). Its other properties read counters; only these two go.
+// OMPL's Benchmark samples progress properties from another thread while solve() runs, and
+// some of OMPL 1.5.2's read containers that solve() grows or rebuilds:
+// - BIT*'s "current free states" and "current graph vertices" walk its nearest-neighbour
+//   trees while solve() rebuilds them: the walk reads freed nodes (a segfault under ASan in
+//   CI, 2026-12-18). Its other properties read counters.
+// - PRM's "milestone count" (PRM*, LazyPRM and LazyPRM* inherit or copy it) is the size of
+//   the roadmap's vertex vector, from its begin and end pointers read unsynchronised: torn
+//   across a reallocation they give a size whose digits std::to_string writes past its
+//   buffer (segfaults of the progress-reading test under load, 2026-12-18, 1 in about 50
+//   one-second PRM* solves with both cores busy).
+// Those properties go; the rest stay.
 template <typename P>
-class WithoutTreeWalkingProgress : public P {
+class WithoutProgress : public P {
  public:
-  explicit WithoutTreeWalkingProgress(const ob::SpaceInformationPtr& si) : P(si) {
-    this->plannerProgressProperties_.erase("current free states INTEGER");
-    this->plannerProgressProperties_.erase("current graph vertices INTEGER");
+  WithoutProgress(const ob::SpaceInformationPtr& si, const std::vector<std::string>& names)
+      : P(si) {
+    for (const std::string& name : names) this->plannerProgressProperties_.erase(name);
   }
 };
+
+template <typename P>
+Factory makeWithout(std::vector<std::string> names) {
+  return [names](const ob::SpaceInformationPtr& si) {
+    return std::make_shared<WithoutProgress<P>>(si, names);
+  };
+}
+
+const std::vector<std::string> kRoadmapSize = {"milestone count INTEGER"};
 
 // The lattice variants are LatticePlanner with preset parameters; any of them can still be
 // overridden from the list ("lattice-wastar:weight=5").
@@ -117,11 +133,12 @@ const std::map<std::string, Factory>& registry() {
       {"trrt", make<og::TRRT>()},
       {"rrtstar", make<og::RRTstar>()},
       {"informedrrtstar", make<WithAnySpaceInformedSampling<og::InformedRRTstar>>()},
-      {"prm", make<og::PRM>()},
-      {"prmstar", make<og::PRMstar>()},
-      {"lazyprm", make<og::LazyPRM>()},
-      {"lazyprmstar", make<og::LazyPRMstar>()},
-      {"bitstar", make<WithoutTreeWalkingProgress<WithAnySpaceInformedSampling<og::BITstar>>>()},
+      {"prm", makeWithout<og::PRM>(kRoadmapSize)},
+      {"prmstar", makeWithout<og::PRMstar>(kRoadmapSize)},
+      {"lazyprm", makeWithout<og::LazyPRM>(kRoadmapSize)},
+      {"lazyprmstar", makeWithout<og::LazyPRMstar>(kRoadmapSize)},
+      {"bitstar", makeWithout<WithAnySpaceInformedSampling<og::BITstar>>(
+                      {"current free states INTEGER", "current graph vertices INTEGER"})},
       {"fmt", make<og::FMT>()},
       {"kpiece", make<og::KPIECE1>()},
       {"bkpiece", make<og::BKPIECE1>()},

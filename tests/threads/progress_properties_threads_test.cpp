@@ -42,6 +42,22 @@ TEST_F(ProgressPropertiesTest, BitStarKeepsOnlyTheProgressThatReadsCounters) {
                                              "state collision checks INTEGER"}));
 }
 
+// The roadmap planners lose "milestone count", which reads the roadmap's vertex vector
+// unsynchronised (apps/bench/planner_specs.cpp); their counters stay.
+TEST_F(ProgressPropertiesTest, RoadmapPlannersKeepOnlyTheProgressThatReadsCounters) {
+  const auto si = makeSpaceInformation(defaultScene());
+  for (const char* name : {"prm", "prmstar", "lazyprm", "lazyprmstar"}) {
+    const ob::PlannerPtr roadmap = planner(name, si);
+    std::vector<std::string> names;
+    for (const auto& property : roadmap->getPlannerProgressProperties()) {
+      names.push_back(property.first);
+    }
+    EXPECT_EQ(names, (std::vector<std::string>{"best cost REAL", "edge count INTEGER",
+                                               "iterations INTEGER"}))
+        << name;
+  }
+}
+
 TEST_P(ProgressPropertiesTest, CanBeReadWhileThePlannerSolves) {
   const auto si = makeSpaceInformation(defaultScene());
   og::SimpleSetup ss(si);
