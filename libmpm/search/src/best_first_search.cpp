@@ -20,7 +20,9 @@
 //   - per state seen: a 24-byte node (in 2-MiB chunks) plus either 4 bytes of dense index
 //     (problems with a key bound up to 2^28, in the pages reached) or 16..32 bytes of hash
 //     slots (load <= 1/2): about 28 bytes dense, 40..56 hashed.
-//   - per open-list entry: 32 bytes (f, g, seq, state, parent), up to 64 after a doubling.
+//   - per open-list entry: 32 bytes (f, g, seq, state, parent) in the heap, up to 64 after a
+//     doubling; 24 (seq, state, parent, link) in the buckets, plus 264 bytes per f value and
+//     per run of 64 g values open at once (bucket_queue.h).
 // Eager keeps about one entry per open state (plus one per improvement of g); lazy up to one
 // per generated edge, its price for checking far fewer edges.
 
