@@ -7,11 +7,7 @@ namespace mpm {
 
 PrefixDistance::PrefixDistance(const Lattice& lattice, ArmChecker& checker,
                                const LatticeConfig& goal, std::size_t joints)
-    : lattice_(lattice),
-      checker_(checker),
-      joints_(joints),
-      config_(lattice.dof(), 0),
-      q_(lattice.dof(), 0.0) {
+    : lattice_(lattice), checker_(checker), joints_(joints), q_(lattice.dof(), 0.0) {
   if (joints == 0 || joints > lattice.dof()) {
     throw std::invalid_argument("a prefix distance needs 1 to " + std::to_string(lattice.dof()) +
                                 " joints, got " + std::to_string(joints));
@@ -22,12 +18,15 @@ PrefixDistance::PrefixDistance(const Lattice& lattice, ArmChecker& checker,
   std::size_t cells = 1;
   for (std::size_t i = 0; i < joints; ++i) {
     stride_.push_back(static_cast<std::uint32_t>(cells));
-    cells *= static_cast<std::size_t>(lattice.maxIndex(i) - lattice.minIndex(i) + 1);
+    size_.push_back(static_cast<std::uint32_t>(lattice.maxIndex(i) - lattice.minIndex(i) + 1));
+    wraps_.push_back(lattice.joint(i).wraps);
+    cells *= size_.back();
     if (cells > (std::size_t{1} << 31)) {
       throw std::invalid_argument("a prefix lattice of more than 2^31 cells");
     }
   }
   dist_.assign(cells, kUnseen);
+  digit_.assign(joints, 0);
   goal_cell_ = cellOf(goal.data());
 }
 
@@ -49,17 +48,9 @@ std::uint32_t PrefixDistance::cellOf(const int* config) const {
   return cell;
 }
 
-void PrefixDistance::loadCell(std::uint32_t cell) {
-  for (std::size_t i = 0; i < joints_; ++i) {
-    const auto size = static_cast<std::uint32_t>(lattice_.maxIndex(i) - lattice_.minIndex(i) + 1);
-    config_[i] = static_cast<int>(cell / stride_[i] % size) + lattice_.minIndex(i);
-  }
-}
-
 void PrefixDistance::discover(std::uint32_t cell, int distance) {
-  // config_ holds the cell's values: check its links alone (the later joints' values do
-  // not matter to them, so they stay 0).
-  for (std::size_t i = 0; i < joints_; ++i) q_[i] = lattice_.toRadians(i, config_[i]);
+  // q_ holds the cell's values: check its links alone (the later joints' values do not
+  // matter to them, so they stay 0).
   ++prefix_checks_;
   if (checker_.isPrefixColliding(q_.data(), joints_)) {
     dist_[cell] = kBlocked;
@@ -69,17 +60,39 @@ void PrefixDistance::discover(std::uint32_t cell, int distance) {
   }
 }
 
+void PrefixDistance::loadCell(std::uint32_t cell) {
+  for (std::size_t i = 0; i < joints_; ++i) {
+    digit_[i] = cell % size_[i];
+    cell /= size_[i];
+    q_[i] = lattice_.toRadians(i, static_cast<int>(digit_[i]) + lattice_.minIndex(i));
+  }
+}
+
 void PrefixDistance::expandNext() {
+  // The lattice's unit moves (Lattice::applyAction) on cell indices: joint i's value is the
+  // cell's digit i in the mixed radix of the joints' sizes.
   const std::uint32_t cell = queue_[head_++];
   const int next = dist_[cell] + 1;
   loadCell(cell);
-  for (int a = 0; a < 2 * static_cast<int>(joints_); ++a) {
-    const int joint = Lattice::actionJoint(a);
-    const int saved = config_[joint];
-    if (!lattice_.applyAction(config_.data(), a)) continue;
-    const std::uint32_t neighbour = cellOf(config_.data());
-    if (dist_[neighbour] == kUnseen) discover(neighbour, next);
-    config_[joint] = saved;
+  for (std::size_t i = 0; i < joints_; ++i) {
+    const std::uint32_t size = size_[i], stride = stride_[i], digit = digit_[i];
+    auto visit = [&](std::uint32_t value) {
+      const std::uint32_t neighbour = cell + value * stride - digit * stride;
+      if (dist_[neighbour] != kUnseen) return;
+      q_[i] = lattice_.toRadians(i, static_cast<int>(value) + lattice_.minIndex(i));
+      discover(neighbour, next);
+    };
+    if (digit + 1 < size) {
+      visit(digit + 1);
+    } else if (wraps_[i]) {
+      visit(0);
+    }
+    if (digit > 0) {
+      visit(digit - 1);
+    } else if (wraps_[i]) {
+      visit(size - 1);
+    }
+    q_[i] = lattice_.toRadians(i, static_cast<int>(digit) + lattice_.minIndex(i));
   }
 }
 

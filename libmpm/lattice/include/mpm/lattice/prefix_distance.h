@@ -57,21 +57,23 @@ class PrefixDistance {
   static constexpr int kUnseen = -1;
   static constexpr int kBlocked = -2;
   std::uint32_t cellOf(const int* config) const;
-  /// Sets config_'s first joints to `cell`'s values.
+  /// Sets digit_ and q_ to `cell`'s values.
   void loadCell(std::uint32_t cell);
+  /// Checks `cell`, whose values q_ holds, and queues it if free.
   void discover(std::uint32_t cell, int distance);
   void expandNext();
 
   const Lattice& lattice_;
   ArmChecker& checker_;
   std::size_t joints_;
-  std::vector<std::uint32_t> stride_;
+  std::vector<std::uint32_t> stride_, size_;  ///< per joint: cell stride, number of values
+  std::vector<bool> wraps_;
   std::vector<int> dist_;  ///< per cell: kUnseen, kBlocked or its distance
   std::vector<std::uint32_t> queue_;
   std::size_t head_ = 0;
   bool started_ = false;
   std::uint32_t goal_cell_ = 0;
-  std::vector<int> config_;
+  std::vector<std::uint32_t> digit_;  ///< the expanded cell's values less their minimum
   std::vector<double> q_;
   std::uint64_t prefix_checks_ = 0;
 };
