@@ -25,7 +25,7 @@ const char kUsage[] =
     "usage: mpm plan [scene options] --start a,b,... (--goal c,d,... | --goal-xy x,y\n"
     "                [--goal-tolerance E]) [--planner astar|wastar|lazy-astar] [--weight W]\n"
     "                [--units U] [--checks-per-step C] [--cost unit|smooth] [--smoothness c]\n"
-    "                [--heuristic prefix|l1] [--no-shortcut]\n"
+    "                [--heuristic prefix|l1] [--escalate-after N] [--no-shortcut]\n"
     "                [--time-limit S] [--max-expansions N] [--memory-limit MB] [--json]\n"
     "                [--path-out FILE]\n"
     "Plans on the lattice of joint angles (U steps per turn) from --start to a goal\n"
@@ -43,6 +43,10 @@ const char kUsage[] =
     "                        configuration around the same) or l1 (the joint distance;\n"
     "                        xy: the end effector's straight distance); the same optimal\n"
     "                        cost either way\n"
+    "  --escalate-after N    cfg goals on arms of 4+ joints: start over with the prefix\n"
+    "                        over three joints after N expansions (default 262144; 0\n"
+    "                        never); its set-up costs up to a second, and it cuts the\n"
+    "                        expansions of hard tasks several times\n"
     "  --no-shortcut         keep a WA* path as the search found it (default: shortcut it\n"
     "                        on the lattice, every move checked as the search checks them;\n"
     "                        A* paths are optimal and never shortcut)\n"
@@ -119,6 +123,10 @@ void printSummary(std::ostream& out, const LatticePlan& plan, const PlannerChoic
       << s.edge_evaluations << ", collision checks " << s.collision_checks << "\n"
       << "time " << s.time_total_ms << " ms (collision checking " << s.time_edge_checks_ms
       << " ms), search memory " << s.memory_bytes / 1024 << " KiB\n";
+  if (plan.escalated) {
+    out << "started over with the prefix heuristic over more joints (--escalate-after); the "
+           "counts add up both runs\n";
+  }
   if (const auto& sc = plan.shortcut) {
     out << "shortcut: cost " << sc->cost_before << " -> " << sc->cost_after << " (" << sc->shortcuts
         << " sub-paths replaced), " << sc->edges_checked << " edges checked, "
@@ -130,7 +138,7 @@ int runPlan(const std::vector<std::string>& argv) {
   std::set<std::string> valued = {"start",        "goal",       "goal-xy",    "goal-tolerance",
                                   "planner",      "weight",     "units",      "checks-per-step",
                                   "cost",         "smoothness", "time-limit", "max-expansions",
-                                  "memory-limit", "path-out",   "heuristic"};
+                                  "memory-limit", "path-out",   "heuristic",  "escalate-after"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {"json", "no-shortcut"});
 
@@ -154,6 +162,8 @@ int runPlan(const std::vector<std::string>& argv) {
   const double time_limit = args.number("time-limit", 60.0, 0.0, 1e7);
   const long max_expansions = args.integer("max-expansions", -1, 1, 1L << 62);
   const double memory_mb = args.number("memory-limit", 0.0, 1.0, 1e9);
+  const long escalate_after =
+      args.integer("escalate-after", static_cast<long>(PrefixEscalation{}.after), 0, 1L << 62);
   if (!args.has("start")) throw cli::UsageError("--start is required");
   if (args.has("goal") == args.has("goal-xy")) {
     throw cli::UsageError("give exactly one of --goal and --goal-xy");
@@ -181,6 +191,7 @@ int runPlan(const std::vector<std::string>& argv) {
   options.problem.checks_per_step = checks;
   options.problem.cost = cost;
   options.problem.prefix_heuristic = prefix_heuristic;
+  options.escalation.after = static_cast<std::uint64_t>(escalate_after);
   options.shortcut = !args.flag("no-shortcut");
   options.search.weight = planner.weight;
   options.search.lazy = planner.lazy;
@@ -206,6 +217,7 @@ int runPlan(const std::vector<std::string>& argv) {
                                     {"checks_per_step", checks},
                                     {"cost_model", cost.name()},
                                     {"heuristic", heuristic},
+                                    {"escalate_after", options.escalation.after},
                                     {"shortcut", options.shortcut},
                                     {"start_units", task.start}};
   if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();

@@ -47,6 +47,7 @@ nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& pla
   j["path"] = radians;
   j["stats"] = statsToJson(plan.search.stats);
   j["stats"]["shortcut"] = plan.shortcut ? shortcutToJson(*plan.shortcut) : nullptr;
+  j["stats"]["escalated"] = plan.escalated;
   return j;
 }
 

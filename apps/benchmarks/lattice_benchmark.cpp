@@ -27,14 +27,17 @@ const char kUsage[] =
     "usage: mpm_lattice_benchmark [scene options] [--count N] [--seed S] [--units U]\n"
     "                             [--checks-per-step C] [--kind cfg|xy] [--planners LIST]\n"
     "                             [--tasks FILE [--first N]] [--time-limit S]\n"
-    "                             [--heuristic prefix|l1] [--no-shortcut]\n"
+    "                             [--heuristic prefix|l1] [--prefix-cells N]\n"
+    "                             [--escalate-after N] [--no-shortcut]\n"
     "  --tasks FILE: a task set (.json) or a paper task file (.scen) instead of random tasks\n"
     "  --first N: only the first N tasks of FILE\n"
     "  LIST: comma-separated from astar, wastarW (W >= 1, e.g. wastar2, wastar5), lazy-astar\n"
     "        (default: astar,wastar2,wastar10,lazy-astar)\n"
     "  --heuristic: the heuristic, as mpm plan's (default prefix)\n"
-    "  --prefix-cells N: the prefix lattice's largest size (default 2^18; 2^24 covers three\n"
-    "        joints at 256 units)\n"
+    "  --prefix-cells N: the prefix lattice's largest size (default 2^18: two joints at 256\n"
+    "        units; 2^25 covers three, 256 x 257 x 257 cells)\n"
+    "  --escalate-after N: start a cfg search over with the prefix over three joints after N\n"
+    "        expansions (default 2^18, as mpm plan; 0 never)\n"
     "  --no-shortcut: keep WA*'s paths as the search found them (mpm plan --no-shortcut)\n";
 
 struct PlannerSpec {
@@ -51,9 +54,9 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  std::set<std::string> valued = {"count", "seed",      "units",       "checks-per-step",
-                                  "kind",  "planners",  "tasks",       "time-limit",
-                                  "first", "heuristic", "prefix-cells"};
+  std::set<std::string> valued = {"count", "seed",      "units",        "checks-per-step",
+                                  "kind",  "planners",  "tasks",        "time-limit",
+                                  "first", "heuristic", "prefix-cells", "escalate-after"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {"no-shortcut"});
   const int count = static_cast<int>(args.integer("count", 200, 1, 1000000));
@@ -97,6 +100,8 @@ int run(const std::vector<std::string>& argv) {
   base.problem.prefix_heuristic = prefix_heuristic;
   base.problem.prefix_cells = static_cast<std::size_t>(
       args.integer("prefix-cells", static_cast<long>(base.problem.prefix_cells), 1, 1L << 31));
+  base.escalation.after = static_cast<std::uint64_t>(
+      args.integer("escalate-after", static_cast<long>(base.escalation.after), 0, 1L << 62));
   base.shortcut = !args.flag("no-shortcut");
 
   // The tasks, and the optimum of each where known (A* at w = 1 otherwise).

@@ -89,6 +89,8 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si) : ob::Planner(
                        &LatticePlanner::getGoalTolerance, "0.:0.01:1.");
   declareParam<std::uint64_t>("max_expansions", this, &LatticePlanner::setMaxExpansions,
                               &LatticePlanner::getMaxExpansions, "0:1000:100000000");
+  declareParam<std::uint64_t>("escalate_after", this, &LatticePlanner::setEscalateAfter,
+                              &LatticePlanner::getEscalateAfter, "0:65536:100000000");
   declareParam<double>("max_memory_mb", this, &LatticePlanner::setMaxMemoryMb,
                        &LatticePlanner::getMaxMemoryMb, "0.:64.:65536.");
   declareParam<double>("time_limit", this, &LatticePlanner::setTimeLimit,
@@ -194,6 +196,7 @@ void LatticePlanner::clear() {
   has_start_key_ = false;
   status_ = SearchStatus::kNoPath;
   stats_ = SearchStats{};
+  escalated_ = false;
   shortcut_stats_.reset();
   search_cost_ = 0.0;
   goal_key_ = 0;
@@ -395,7 +398,11 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
 
   start_key_ = problem.startKey(start_config);
   has_start_key_ = true;
-  const SearchResult result = bestFirstSearch(recorder, start_key_, options);
+  PrefixEscalation escalation;
+  escalation.after = custom_goal ? 0 : escalate_after_;  // a custom goal has its own heuristic
+  const SearchResult result =
+      searchWithEscalation(problem, recorder, start_key_, options, escalation, &escalated_,
+                           [&recorder] { recorder.clearTree(); });
   tree_edges_ = recorder.takeTreeEdges();
   path_keys_ = result.path;
   status_ = result.status;

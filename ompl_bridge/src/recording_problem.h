@@ -44,6 +44,8 @@ class RecordingProblem : public SearchProblem {
   /// (child, parent) for every valid edge checked, in order: a child's last one names its
   /// parent.
   const TreeEdges& treeEdges() const { return edges_; }
+  /// Forgets the recorded tree: the search starts over.
+  void clearTree() { edges_.clear(); }
   /// Moves the recorded tree out (the problem is done with it).
   TreeEdges takeTreeEdges() { return std::move(edges_); }
 

@@ -207,6 +207,47 @@ TEST_F(LatticePlannerTest, AnyValidityCheckerWorks) {
   EXPECT_TRUE(around.check());
 }
 
+// A hard 4-link task at 64 units: the search starts over with the prefix over three joints
+// and finds the optimum it finds from the start with that prefix, as the lattice layer does
+// (the same counts), in fewer expansions than with two joints throughout.
+TEST_F(LatticePlannerTest, StartsOverWithAWiderPrefixOnFourLinks) {
+  const auto scene =
+      mujoco::Scene::load(mujoco::SceneSource::fromFile(scenePath("arm4_experiment.xml")));
+  const auto si = makeSpaceInformation(scene);
+  const double step = 2 * M_PI / 64;
+  const std::vector<int> start{-26, -8, -15, -6}, goal{-2, 1, 4, -3};
+  auto radians = [step](const std::vector<int>& v) {
+    std::vector<double> q;
+    for (int x : v) q.push_back(x * step);
+    return q;
+  };
+  auto solve = [&](std::uint64_t after) {
+    auto ss = cfgSetup(si, radians(start), radians(goal));
+    planner_->setUnits(64);
+    planner_->setEscalateAfter(after);
+    EXPECT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION) << planner_->message();
+    return std::make_pair(planner_->latticeCost(), planner_->searchStats());
+  };
+  const auto [never_cost, never] = solve(0);
+  EXPECT_FALSE(planner_->escalated());
+  const auto [cost, stats] = solve(200);
+  EXPECT_TRUE(planner_->escalated());
+  EXPECT_EQ(cost, never_cost);
+  EXPECT_LT(stats.expansions, never.expansions);
+
+  const Lattice lattice(64, scene->jointRanges());
+  const auto checker = mujoco::makeArmChecker(scene);
+  LatticePlannerOptions options;
+  options.escalation.after = 200;
+  const LatticePlan core =
+      planOnLattice(lattice, *checker, scene->reach(), {start, ConfigurationGoal{goal}}, options);
+  ASSERT_EQ(core.search.status, SearchStatus::kSolved);
+  EXPECT_TRUE(core.escalated);
+  EXPECT_EQ(core.search.cost, cost);
+  EXPECT_EQ(core.search.stats.expansions, stats.expansions);
+  EXPECT_EQ(core.search.stats.generated, stats.generated);
+}
+
 TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
   const auto si = makeSpaceInformation(defaultScene());
   LatticePlanner planner(si);
@@ -218,6 +259,7 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
                                                                    {"smoothness", "0.25"},
                                                                    {"goal_tolerance", "0.125"},
                                                                    {"max_expansions", "12345"},
+                                                                   {"escalate_after", "1000"},
                                                                    {"max_memory_mb", "512"},
                                                                    {"prefix_heuristic", "0"},
                                                                    {"shortcut", "0"},
@@ -237,6 +279,7 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
   EXPECT_EQ(planner.getWeight(), 2.5);
   EXPECT_TRUE(planner.getLazy());
   EXPECT_EQ(planner.getUnits(), 128);
+  EXPECT_EQ(planner.getEscalateAfter(), 1000u);
   EXPECT_EQ(planner.getCostModel(), "smooth");
   EXPECT_EQ(planner.getMaxExpansions(), 12345u);
   EXPECT_FALSE(planner.getExportTree());

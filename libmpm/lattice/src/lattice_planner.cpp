@@ -1,5 +1,6 @@
 #include "mpm/lattice/lattice_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -25,6 +26,38 @@ void requireOnLattice(const Lattice& lattice, const LatticeConfig& config, const
 }
 
 }  // namespace
+
+SearchResult searchWithEscalation(LatticeProblem& problem, SearchProblem& searched, StateKey start,
+                                  const SearchOptions& options, const PrefixEscalation& escalation,
+                                  bool* escalated, const std::function<void()>& on_restart) {
+  if (escalated) *escalated = false;
+  const std::size_t joints = problem.prefixDistance() ? problem.prefixDistance()->joints() : 0;
+  const bool can_widen = escalation.after > 0 && escalation.after < options.max_expansions &&
+                         problem.prefixDistance() &&
+                         PrefixDistance::jointsFor(problem.lattice(), escalation.cells) > joints;
+  if (!can_widen) return bestFirstSearch(searched, start, options);
+
+  SearchOptions first = options;
+  first.max_expansions = escalation.after;
+  SearchResult result = bestFirstSearch(searched, start, first);
+  if (result.status != SearchStatus::kExpansionLimit) return result;
+  if (!problem.widenPrefixHeuristic(escalation.cells)) return result;
+  if (escalated) *escalated = true;
+  if (on_restart) on_restart();
+  SearchOptions second = options;
+  second.max_expansions = options.max_expansions - result.stats.expansions;
+  const SearchStats before = result.stats;
+  result = bestFirstSearch(searched, start, second);
+  SearchStats& s = result.stats;
+  s.expansions += before.expansions;
+  s.generated += before.generated;
+  s.edge_evaluations += before.edge_evaluations;
+  s.max_open = std::max(s.max_open, before.max_open);
+  s.memory_bytes = std::max(s.memory_bytes, before.memory_bytes);
+  s.time_total_ms += before.time_total_ms;
+  s.time_edge_checks_ms += before.time_edge_checks_ms;
+  return result;
+}
 
 std::string formatConfig(const LatticeConfig& config) {
   std::ostringstream out;
@@ -74,7 +107,8 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     }
   }
 
-  plan.search = bestFirstSearch(problem, problem.startKey(task.start), options.search);
+  plan.search = searchWithEscalation(problem, problem, problem.startKey(task.start), options.search,
+                                     options.escalation, &plan.escalated);
   plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
   if (options.shortcut && options.search.weight > 1.0 &&
       plan.search.status == SearchStatus::kSolved) {

@@ -38,10 +38,7 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
       throw std::invalid_argument("the goal configuration is not on the lattice");
     }
     goal_key_ = lattice_.encode(cfg->config, 0);
-    const std::size_t joints = PrefixDistance::jointsFor(lattice_, options_.prefix_cells);
-    if (options_.prefix_heuristic && checker_.checksPrefixes() && joints > 0) {
-      prefix_.emplace(lattice_, checker_, cfg->config, joints);
-    }
+    widenPrefixHeuristic(options_.prefix_cells);
   } else {
     const auto& xy = std::get<EndEffectorGoal>(goal_);
     if (!std::isfinite(xy.x) || !std::isfinite(xy.y)) {
@@ -60,6 +57,15 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
           xy.tolerance, max_ee_step_, options_.prefix_cells);
     }
   }
+}
+
+bool LatticeProblem::widenPrefixHeuristic(std::size_t max_cells) {
+  const auto* cfg = std::get_if<ConfigurationGoal>(&goal_);
+  if (!cfg || !options_.prefix_heuristic || !checker_.checksPrefixes()) return false;
+  const std::size_t joints = PrefixDistance::jointsFor(lattice_, max_cells);
+  if (joints == 0 || (prefix_ && prefix_->joints() >= joints)) return false;
+  prefix_.emplace(lattice_, checker_, cfg->config, joints);
+  return true;
 }
 
 StateKey LatticeProblem::startKey(const LatticeConfig& config) const {

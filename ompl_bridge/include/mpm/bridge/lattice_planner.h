@@ -48,6 +48,7 @@
 
 #include "mpm/lattice/cost_model.h"
 #include "mpm/lattice/lattice.h"
+#include "mpm/lattice/lattice_planner.h"
 #include "mpm/lattice/path_shortcut.h"
 #include "mpm/search/large_page_allocator.h"
 #include "mpm/search/search_result.h"
@@ -105,6 +106,10 @@ class LatticePlanner : public ompl::base::Planner {
   /// si->distance) of the goal ends the search; 0: the nearest lattice configuration.
   void setGoalTolerance(double radians);
   double getGoalTolerance() const { return goal_tolerance_; }
+  /// Cfg goals on arms of 4+ joints: start the search over with the prefix heuristic over
+  /// three joints after this many expansions (PrefixEscalation; default 2^18); 0: never.
+  void setEscalateAfter(std::uint64_t n) { escalate_after_ = n; }
+  std::uint64_t getEscalateAfter() const { return escalate_after_; }
   void setMaxExpansions(std::uint64_t n);  ///< 0: unlimited
   std::uint64_t getMaxExpansions() const { return max_expansions_; }
   void setMaxMemoryMb(double mb);  ///< search memory limit in MiB; 0: unlimited
@@ -117,6 +122,9 @@ class LatticePlanner : public ompl::base::Planner {
   /// The last solve's search outcome, statistics and (for every failure) message.
   SearchStatus searchStatus() const { return status_; }
   const SearchStats& searchStats() const { return stats_; }
+  /// Whether the last solve started over with a wider prefix heuristic (its statistics
+  /// then add up both runs).
+  bool escalated() const { return escalated_; }
   /// The last solve's shortcut, if the path was shortcut.
   const std::optional<PathShortcutStats>& shortcutStats() const { return shortcut_stats_; }
   const std::string& message() const { return message_; }
@@ -140,6 +148,7 @@ class LatticePlanner : public ompl::base::Planner {
   double time_limit_ = 0.0;
   double goal_tolerance_ = 0.0;
   std::uint64_t max_expansions_ = 0;
+  std::uint64_t escalate_after_ = PrefixEscalation{}.after;
   double max_memory_mb_ = 0.0;
   bool export_tree_ = true;
 
@@ -147,6 +156,7 @@ class LatticePlanner : public ompl::base::Planner {
   bool has_run_ = false;
   SearchStatus status_ = SearchStatus::kNoPath;
   SearchStats stats_;
+  bool escalated_ = false;
   std::optional<PathShortcutStats> shortcut_stats_;
   double search_cost_ = 0.0;
   std::string message_;

@@ -3,6 +3,8 @@
 // best-first search, shortcuts a Weighted A* path and turns keys back into configurations.
 
 #include <array>
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,9 +18,23 @@
 
 namespace mpm {
 
+/// When a cfg search starts over with a stronger prefix heuristic. The prefix distance over
+/// three joints of a 4-link arm cuts the expansions of hard tasks several times, but its
+/// breadth-first search costs up to a second before the first query is answered, which an
+/// easy task, solved in milliseconds with two joints, should not pay. So a search runs with
+/// problem.prefix_cells first; if it has not ended after `after` expansions, it starts over
+/// with a prefix over as many joints as `cells` allows (if that is more). Both runs are
+/// complete A* (or WA*) searches with admissible, consistent heuristics, so costs stay
+/// optimal (within w); a count of expansions, not time, keeps the plans reproducible.
+struct PrefixEscalation {
+  std::uint64_t after = std::uint64_t{1} << 18;  ///< 0: never start over
+  std::size_t cells = std::size_t{1} << 25;      ///< 3 joints at 256 units (16.9 M cells)
+};
+
 struct LatticePlannerOptions {
   LatticeProblemOptions problem;
   SearchOptions search;
+  PrefixEscalation escalation;
   /// Shortcut the path of a Weighted A* search (search.weight > 1), which detours where the
   /// weighted heuristic drew the search on (path_shortcut.h). At w = 1 (A*, Lazy A*) the
   /// path is optimal already: nothing could be gained, so nothing is done.
@@ -34,6 +50,9 @@ struct LatticePlan {
   std::vector<LatticeConfig> path;            ///< start first; empty unless solved
   std::string message;                        ///< why, for every status but kSolved
   std::optional<PathShortcutStats> shortcut;  ///< when the path was shortcut
+  /// Whether the search started over with a wider prefix heuristic (PrefixEscalation); its
+  /// statistics then add up both runs.
+  bool escalated = false;
 };
 
 /// What the planner needs to know of the arm's geometry besides collisions.
@@ -51,6 +70,15 @@ struct ArmReach {
 /// message.
 LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const ArmReach& reach,
                           const LatticeTask& task, const LatticePlannerOptions& options);
+
+/// bestFirstSearch(searched, start, options) under `escalation`: `searched` is `problem` or a
+/// wrapper of it (the OMPL planner records the tree), `on_restart` runs before the second
+/// run. Limits (expansions, memory, deadline, stop) hold for both runs together; the result's
+/// statistics add up both runs (peaks: the larger). `escalated` says whether it started over.
+SearchResult searchWithEscalation(LatticeProblem& problem, SearchProblem& searched, StateKey start,
+                                  const SearchOptions& options, const PrefixEscalation& escalation,
+                                  bool* escalated = nullptr,
+                                  const std::function<void()>& on_restart = {});
 
 /// "0 0" -> "(0, 0)": how configurations appear in messages.
 std::string formatConfig(const LatticeConfig& config);

@@ -73,6 +73,12 @@ class LatticeProblem : public SearchProblem {
   const LatticeProblemOptions& options() const { return options_; }
   /// The cfg goal's prefix distance, if the heuristic uses one.
   const PrefixDistance* prefixDistance() const { return prefix_ ? &*prefix_ : nullptr; }
+  /// Replaces a cfg goal's prefix distance by one over more joints, as many as a prefix
+  /// lattice of at most `max_cells` cells has, if that is more than it has (and the options
+  /// and the checker allow a prefix heuristic at all); true if it did. For a search that
+  /// starts over (planOnLattice's escalation): the new heuristic dominates the old one, and
+  /// the collision cache stays.
+  bool widenPrefixHeuristic(std::size_t max_cells);
   /// The xy goal's goal-set distance, if the heuristic uses one.
   const GoalSetDistance* goalSetDistance() const { return goal_set_ ? &*goal_set_ : nullptr; }
   /// Whether edge (`config`, `action`) is collision-free, checked once and cached.
