@@ -35,7 +35,7 @@ struct SearchStats {
   std::uint64_t max_closed = 0;        ///< closed states at the end
   std::uint64_t memory_bytes = 0;      ///< peak bytes held by the search and the problem
   double time_total_ms = 0.0;          ///< wall clock, whole search
-  /// Wall clock inside isEdgeValid, estimated from the first 16 calls and one in 16
+  /// Wall clock inside isEdgeValid, estimated from the first 64 calls and one in 64
   /// after them: timing every call would cost more than many of the calls.
   double time_edge_checks_ms = 0.0;
 };
