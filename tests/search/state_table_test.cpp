@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <set>
 #include <unordered_map>
 #include <vector>
 
@@ -95,6 +96,41 @@ TEST(StateTable, DenseIndexPaysOnlyForThePagesReached) {
   const std::size_t pointers = kBound / StateTable::kPageKeys * sizeof(void*);
   const std::size_t records = (1001 * sizeof(SearchNode) + 4095) / 4096 * 4096 + sizeof(void*);
   EXPECT_EQ(table.bytes(), records + 2 * StateTable::kPageKeys * 4 + pointers);
+}
+
+TEST(StateTable, DenseIndexCoversA4LinkLattice) {
+  // 2^35 keys (8 + 9 + 9 + 9 bits): pages in directories, made as keys reach them. Keys in a
+  // few blobs, as a search's, and at both ends of the range, against a hash map.
+  constexpr std::uint64_t kBound = std::uint64_t{1} << 35;
+  StateTable table(4, kBound);
+  ASSERT_TRUE(table.dense());
+  std::mt19937_64 rng(9);
+  std::unordered_map<StateKey, std::uint32_t> reference;
+  for (int i = 0; i < 200000; ++i) {
+    const StateKey centre = (rng() % 4) * (kBound / 4) + kBound / 8;
+    const StateKey key = i < 2 ? (i == 0 ? 0 : kBound - 1) : centre + rng() % 100000;
+    bool inserted = false;
+    const std::uint32_t index = table.findOrInsert(key, inserted);
+    const auto [it, fresh] = reference.emplace(key, static_cast<std::uint32_t>(reference.size()));
+    ASSERT_EQ(inserted, fresh);
+    ASSERT_EQ(index, it->second);
+    ASSERT_EQ(table[index].key, key);
+  }
+  EXPECT_EQ(table.size(), reference.size());
+  // Six directories (the two ends and four blobs, each within one) and their pointers,
+  // 2^35 / 256 / 512 of them: 2 MiB, not the 1 GiB of one pointer per page.
+  std::set<StateKey> pages;
+  for (const auto& [key, index] : reference) pages.insert(key / StateTable::kDirectoryPageKeys);
+  ChunkedVector<SearchNode> records;
+  for (std::size_t i = 0; i < table.size(); ++i) records.push_back(SearchNode::fresh(0));
+  const std::size_t pointers =
+      kBound / StateTable::kDirectoryPageKeys / StateTable::kDirectoryPages;
+  EXPECT_EQ(table.bytes(), records.bytes() + pages.size() * StateTable::kDirectoryPageKeys * 4 +
+                               6 * StateTable::kDirectoryPages * sizeof(void*) +
+                               pointers * sizeof(void*));
+  EXPECT_EQ(table.growthBytes(3),
+            records.growthBytes(3) + 3 * (StateTable::kDirectoryPageKeys * 4 +
+                                          StateTable::kDirectoryPages * sizeof(void*)));
 }
 
 TEST(StateTable, LargeOrUnknownBoundsHash) {

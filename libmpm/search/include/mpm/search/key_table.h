@@ -11,12 +11,20 @@
 // Records are addressed by index, stable for the table's life; so are references to them
 // (chunks never move), but an index is what the table hands out.
 //
-// Dense mode: when every key is known to lie below a bound (a lattice of a few joints has
-// 2^16 .. 2^26 keys), the slots become one 4-byte record index per possible key, looked up
-// directly: no hash, no probe, no growth. That array is paged: 16-KiB pages of it are
-// calloc'd when a key in them first occurs, so a search pays for the part of the key space
-// it reaches, and a lattice whose packed keys leave values unused (a limited joint with
-// 257 values takes 9 bits) never pays for those at all. bytes() counts the pages allocated.
+// Dense mode: when every key is known to lie below a bound (a lattice of up to four joints
+// at 256 units has 2^16 .. 2^35 keys), the slots become one 4-byte record index per possible
+// key, looked up directly: no hash, no probe, no growth. That array is paged: 16-KiB pages
+// of it are calloc'd when a key in them first occurs, so a search pays for the part of the
+// key space it reaches, and a lattice whose packed keys leave values unused (a limited joint
+// with 257 values takes 9 bits) never pays for those at all. Up to 2^28 keys the page
+// pointers are one flat array (512 KiB at most). Above, pages hold 256 keys (1 KiB: a
+// 4-link lattice's first joint), so that a small search does not zero 16 KiB for each of
+// its scattered states, and their pointers come in directories of 512 (4 KiB), made on first
+// use too, under one calloc'd array of directory pointers (2 MiB for 2^35 keys, paged in by
+// the kernel only where touched). (One layout for all: the directory's extra load cost
+// 2-link searches 4 %.) bytes() counts what is allocated.
+// On a 4-link search (2^35 keys) this halved the time of 4 M expansions against hashing:
+// successors share pages with their parent, and no probe chases a slot and then a record.
 
 #include <algorithm>
 #include <cassert>
@@ -43,11 +51,16 @@ class KeyTable {
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   static constexpr std::size_t kMaxRecords = kNone - 1;
 
-  /// The largest key bound dense mode takes: 8 bytes of page pointers per 4096 possible keys,
-  /// 512 KiB of them at most.
-  static constexpr std::uint64_t kMaxDenseKeys = std::uint64_t{1} << 28;
+  /// The largest key bound dense mode takes: 8 bytes of directory pointers per 2^21
+  /// possible keys, 256 KiB of them at most.
+  static constexpr std::uint64_t kMaxDenseKeys = std::uint64_t{1} << 36;
+  /// The largest key bound whose page pointers are one flat array.
+  static constexpr std::uint64_t kMaxFlatKeys = std::uint64_t{1} << 28;
   /// Keys per page of the dense index (16 KiB).
   static constexpr std::uint64_t kPageKeys = 4096;
+  /// Page pointers per directory (4 KiB), and keys per page, above kMaxFlatKeys.
+  static constexpr std::uint64_t kDirectoryPages = 512;
+  static constexpr std::uint64_t kDirectoryPageKeys = 256;
 
   /// `key_bound` > 0 promises that every key is below it; up to kMaxDenseKeys that makes
   /// the table dense. 0 (or a larger bound) hashes, starting with room for
@@ -55,7 +68,17 @@ class KeyTable {
   explicit KeyTable(std::size_t expected_records = 0, std::uint64_t key_bound = 0) {
     if (key_bound > 0 && key_bound <= kMaxDenseKeys) {
       dense_bound_ = key_bound;
-      pages_.resize((key_bound + kPageKeys - 1) / kPageKeys);
+      if (key_bound <= kMaxFlatKeys) {
+        flat_.resize((key_bound + kPageKeys - 1) / kPageKeys);
+        return;
+      }
+      page_keys_ = kDirectoryPageKeys;
+      page_shift_ = 8;
+      const std::uint64_t pages = (key_bound + page_keys_ - 1) / page_keys_;
+      directory_count_ = (pages + kDirectoryPages - 1) / kDirectoryPages;
+      directories_ = {static_cast<Directory*>(std::calloc(directory_count_, sizeof(Directory))),
+                      FreeDirectories{directory_count_}};
+      if (!directories_) throw std::bad_alloc();
       return;
     }
     std::size_t slots = 16;
@@ -72,13 +95,15 @@ class KeyTable {
   std::uint32_t findOrInsert(StateKey key, bool& inserted) {
     if (dense()) {
       assert(key < dense_bound_);
-      auto& page = pages_[key / kPageKeys];
+      const std::uint64_t page_no = key >> page_shift_;
+      Page& page = flat_.empty() ? pageOf(page_no) : flat_[page_no];
       if (!page) {
-        page.reset(static_cast<std::uint32_t*>(std::calloc(kPageKeys, sizeof(std::uint32_t))));
+        page.reset(static_cast<std::uint32_t*>(std::calloc(page_keys_, sizeof(std::uint32_t))));
         if (!page) throw std::bad_alloc();
         ++pages_used_;
       }
-      std::uint32_t& entry = page.get()[key % kPageKeys];  // the index + 1; 0 for no record
+      // The index + 1; 0 for no record.
+      std::uint32_t& entry = page.get()[key & (page_keys_ - 1)];
       inserted = entry == 0;
       if (!inserted) return entry - 1;
       assert(!full());
@@ -127,17 +152,21 @@ class KeyTable {
   /// index by the pages allocated and their pointers.
   std::size_t bytes() const {
     if (dense()) {
-      return records_.bytes() + pages_used_ * kPageKeys * sizeof(std::uint32_t) +
-             pages_.capacity() * sizeof(pages_[0]);
+      return records_.bytes() + pages_used_ * page_keys_ * sizeof(std::uint32_t) +
+             flat_.capacity() * sizeof(Page) + directories_used_ * kDirectoryPages * sizeof(Page) +
+             directory_count_ * sizeof(Directory);
     }
     return records_.bytes() + slots_.capacity() * sizeof(Slot);
   }
   /// At most how much more memory inserting `extra` more records takes at its peak: the
   /// records' chunks, and a doubling of the slots (old and new array at once) or a new page
-  /// of the dense index per record.
+  /// (and directory) of the dense index per record.
   std::size_t growthBytes(std::size_t extra) const {
     std::size_t add = records_.growthBytes(extra);
-    if (dense()) return add + extra * kPageKeys * sizeof(std::uint32_t);
+    if (dense()) {
+      const std::size_t directory = flat_.empty() ? kDirectoryPages * sizeof(Page) : 0;
+      return add + extra * (page_keys_ * sizeof(std::uint32_t) + directory);
+    }
     if (2 * (records_.size() + extra) > slots_.size()) add += 2 * slots_.size() * sizeof(Slot);
     return add;
   }
@@ -187,7 +216,31 @@ class KeyTable {
   ChunkedVector<Record> records_;
   std::vector<Slot, LargePageAllocator<Slot>> slots_;
   std::size_t mask_ = 0;
-  std::vector<std::unique_ptr<std::uint32_t, Free>> pages_;  // dense mode: null until used
+  using Page = std::unique_ptr<std::uint32_t, Free>;
+  using Directory = Page*;  // kDirectoryPages pages, or null
+  struct FreeDirectories {
+    std::size_t count = 0;
+    void operator()(Directory* p) const {
+      for (std::size_t i = 0; i < count; ++i) delete[] p[i];
+      std::free(p);
+    }
+  };
+  /// The pointer of page `page_no` in the directories, which it makes if it is new.
+  Page& pageOf(std::uint64_t page_no) {
+    Directory& directory = directories_.get()[page_no / kDirectoryPages];
+    if (!directory) {
+      directory = new Page[kDirectoryPages]();
+      ++directories_used_;
+    }
+    return directory[page_no % kDirectoryPages];
+  }
+
+  std::vector<Page> flat_;  // dense mode up to kMaxFlatKeys: null until used
+  std::size_t directory_count_ = 0;
+  std::unique_ptr<Directory, FreeDirectories> directories_;
+  std::uint64_t page_keys_ = kPageKeys;
+  int page_shift_ = 12;
+  std::size_t directories_used_ = 0;
   std::size_t pages_used_ = 0;
   std::uint64_t dense_bound_ = 0;
 };
