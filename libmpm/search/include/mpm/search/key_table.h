@@ -51,8 +51,8 @@ class KeyTable {
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   static constexpr std::size_t kMaxRecords = kNone - 1;
 
-  /// The largest key bound dense mode takes: 8 bytes of directory pointers per 2^21
-  /// possible keys, 256 KiB of them at most.
+  /// The largest key bound dense mode takes: 8 bytes of directory pointers per 2^17
+  /// possible keys (512 pages of 256), 4 MiB of them at most, calloc'd.
   static constexpr std::uint64_t kMaxDenseKeys = std::uint64_t{1} << 36;
   /// The largest key bound whose page pointers are one flat array.
   static constexpr std::uint64_t kMaxFlatKeys = std::uint64_t{1} << 28;
@@ -72,12 +72,11 @@ class KeyTable {
         flat_.resize((key_bound + kPageKeys - 1) / kPageKeys);
         return;
       }
-      page_keys_ = kDirectoryPageKeys;
-      page_shift_ = 8;
-      const std::uint64_t pages = (key_bound + page_keys_ - 1) / page_keys_;
-      directory_count_ = (pages + kDirectoryPages - 1) / kDirectoryPages;
-      directories_ = {static_cast<Directory*>(std::calloc(directory_count_, sizeof(Directory))),
-                      FreeDirectories{directory_count_}};
+      page_shift_ = 8;  // kDirectoryPageKeys
+      const std::uint64_t pages = (key_bound + kDirectoryPageKeys - 1) / kDirectoryPageKeys;
+      const std::size_t count = (pages + kDirectoryPages - 1) / kDirectoryPages;
+      directories_ = {static_cast<Directory*>(std::calloc(count, sizeof(Directory))),
+                      FreeDirectories{count}};
       if (!directories_) throw std::bad_alloc();
       return;
     }
@@ -98,12 +97,12 @@ class KeyTable {
       const std::uint64_t page_no = key >> page_shift_;
       Page& page = flat_.empty() ? pageOf(page_no) : flat_[page_no];
       if (!page) {
-        page.reset(static_cast<std::uint32_t*>(std::calloc(page_keys_, sizeof(std::uint32_t))));
+        page.reset(static_cast<std::uint32_t*>(std::calloc(pageKeys(), sizeof(std::uint32_t))));
         if (!page) throw std::bad_alloc();
         ++pages_used_;
       }
       // The index + 1; 0 for no record.
-      std::uint32_t& entry = page.get()[key & (page_keys_ - 1)];
+      std::uint32_t& entry = page.get()[key & (pageKeys() - 1)];
       inserted = entry == 0;
       if (!inserted) return entry - 1;
       assert(!full());
@@ -152,9 +151,9 @@ class KeyTable {
   /// index by the pages allocated and their pointers.
   std::size_t bytes() const {
     if (dense()) {
-      return records_.bytes() + pages_used_ * page_keys_ * sizeof(std::uint32_t) +
+      return records_.bytes() + pages_used_ * pageKeys() * sizeof(std::uint32_t) +
              flat_.capacity() * sizeof(Page) + directories_used_ * kDirectoryPages * sizeof(Page) +
-             directory_count_ * sizeof(Directory);
+             directories_.get_deleter().count * sizeof(Directory);
     }
     return records_.bytes() + slots_.capacity() * sizeof(Slot);
   }
@@ -165,7 +164,7 @@ class KeyTable {
     std::size_t add = records_.growthBytes(extra);
     if (dense()) {
       const std::size_t directory = flat_.empty() ? kDirectoryPages * sizeof(Page) : 0;
-      return add + extra * (page_keys_ * sizeof(std::uint32_t) + directory);
+      return add + extra * (pageKeys() * sizeof(std::uint32_t) + directory);
     }
     if (2 * (records_.size() + extra) > slots_.size()) add += 2 * slots_.size() * sizeof(Slot);
     return add;
@@ -235,11 +234,14 @@ class KeyTable {
     return directory[page_no % kDirectoryPages];
   }
 
+  /// Keys per page of the dense index: kPageKeys in the flat array, kDirectoryPageKeys in
+  /// directories.
+  std::uint64_t pageKeys() const { return std::uint64_t{1} << page_shift_; }
+
   std::vector<Page> flat_;  // dense mode up to kMaxFlatKeys: null until used
-  std::size_t directory_count_ = 0;
-  std::unique_ptr<Directory, FreeDirectories> directories_;
-  std::uint64_t page_keys_ = kPageKeys;
-  int page_shift_ = 12;
+  std::unique_ptr<Directory, FreeDirectories> directories_;  // above: null until used
+  int page_shift_ = 12;                                      // kPageKeys
+  static_assert(kPageKeys == 1u << 12 && kDirectoryPageKeys == 1u << 8, "page_shift_'s values");
   std::size_t directories_used_ = 0;
   std::size_t pages_used_ = 0;
   std::uint64_t dense_bound_ = 0;
