@@ -57,6 +57,20 @@ TEST(ChunkedVector, CountsTheFirstChunkByPagesAndTheOthersWhole) {
   EXPECT_GE(v.growthBytes(V::kChunk), V::kChunkBytes);
 }
 
+TEST(ChunkedVector, BoundsTheFirstRecordsByTheirPages) {
+  // An empty vector's first records take pages of its first chunk, not the chunk: a bound of
+  // a whole chunk would stop a search under a 1-MB memory limit before it began.
+  using V = ChunkedVector<Record>;
+  V v;
+  const std::size_t pointer = 2 * sizeof(void*);  // the pointer vector's first growth
+  EXPECT_EQ(v.growthBytes(1), sizeof(Record) + V::kPageBytes + pointer);
+  EXPECT_EQ(v.growthBytes(V::kChunk), V::kChunk * sizeof(Record) + V::kPageBytes + pointer);
+  EXPECT_EQ(v.growthBytes(V::kChunk + 1),
+            V::kChunk * sizeof(Record) + V::kPageBytes + V::kChunkBytes + 2 * pointer);
+  v.push_back(Record{});
+  EXPECT_LE(v.bytes(), sizeof(Record) + V::kPageBytes + pointer);
+}
+
 /// Takes every spare chunk out, so that a test sees only its own; hands them back after.
 class NoSpareChunks {
  public:

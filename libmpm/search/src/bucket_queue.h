@@ -14,7 +14,10 @@
 // runs of 64, and each run with an entry a Block: 64 stack heads and a bitmap of the
 // non-empty ones, so the next-largest g is two bit scans away. Items are pooled and linked
 // through `next`. Emptied blocks and directories go to spare lists, so the memory follows
-// the (f, g) runs open at once, not all the search meets.
+// the (f, g) runs open at once, not all the search meets. The item pool grows in chunks
+// (ChunkedVector), never by doubling: a 4-link A* search holding 20 M open entries would
+// otherwise copy 480 MB at once, and the search, which must predict such a stall against
+// its deadline, gave up 0.9 s before a 10-s limit rather than risk it.
 
 #include <algorithm>
 #include <cstddef>
@@ -24,7 +27,7 @@
 #include <memory>
 #include <vector>
 
-#include "mpm/search/large_page_allocator.h"
+#include "mpm/search/chunked_vector.h"
 
 namespace mpm::detail {
 
@@ -54,9 +57,8 @@ class BucketQueue {
 
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
-  void reserve(std::size_t n) { items_.reserve(n); }
   std::size_t bytes() const {
-    return items_.capacity() * sizeof(Item) + buckets_.capacity() * sizeof(Bucket) +
+    return items_.bytes() + buckets_.capacity() * sizeof(Bucket) +
            occupied_.capacity() * sizeof(std::uint64_t) +
            blocks_.capacity() * sizeof(std::unique_ptr<Block>) + blocks_.size() * sizeof(Block) +
            directories_.capacity() * sizeof(Directory) +
@@ -66,7 +68,7 @@ class BucketQueue {
   /// and a directory, and each pool may reallocate meanwhile (old and new buffer at once).
   std::size_t growthBytes(std::size_t extra) const {
     constexpr std::size_t kIndex = sizeof(std::uint32_t);  // a spare list's entry
-    return extra * sizeof(Block) + regrowthBytes(items_, extra, sizeof(Item)) +
+    return extra * sizeof(Block) + items_.growthBytes(extra) +
            regrowthBytes(blocks_, extra, sizeof(std::unique_ptr<Block>) + kIndex) +
            regrowthBytes(directories_, extra, sizeof(Directory) + kIndex);
   }
@@ -223,7 +225,7 @@ class BucketQueue {
       free_ = items_[item].next;
       return item;
     }
-    items_.emplace_back();
+    items_.push_back(Item{});
     return static_cast<std::uint32_t>(items_.size() - 1);
   }
 
@@ -232,7 +234,7 @@ class BucketQueue {
     free_ = item;
   }
 
-  std::vector<Item, LargePageAllocator<Item>> items_;
+  ChunkedVector<Item> items_;            ///< in chunks: never a doubling that stalls the search
   std::uint32_t free_ = kNone;           ///< the free items, linked through `next`
   std::vector<Bucket> buckets_;          ///< per f
   std::vector<std::uint64_t> occupied_;  ///< per f: whether its bucket is non-empty

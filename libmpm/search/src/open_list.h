@@ -66,10 +66,7 @@ class OpenList {
  public:
   OpenList() { heap_.resize(1); }
 
-  void reserve(std::size_t n) {
-    heap_.reserve(n + 1);
-    buckets_.reserve(n);
-  }
+  void reserve(std::size_t n) { heap_.reserve(n + 1); }
   bool empty() const { return !has_front_ && backEmpty(); }
   std::size_t size() const { return heap_.size() - 1 + buckets_.size() + (has_front_ ? 1 : 0); }
   std::size_t bytes() const { return heap_.capacity() * sizeof(OpenEntry) + buckets_.bytes(); }

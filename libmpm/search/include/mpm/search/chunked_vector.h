@@ -96,17 +96,19 @@ class ChunkedVector {
            chunks_.capacity() * sizeof(chunks_[0]);
   }
   /// At most how much bytes() grows when `extra` more records are appended. Never a doubling:
-  /// the new records' chunks, or their pages in the first chunk.
+  /// the new records' pages in the first chunk (counted so, as bytes() counts it), and the
+  /// chunks after it whole.
   std::size_t growthBytes(std::size_t extra) const {
     const std::size_t needed = (size_ + extra + kChunk - 1) / kChunk;
     const std::size_t chunks = needed > chunks_.size() ? needed - chunks_.size() : 0;
+    const std::size_t whole = chunks - (chunks > 0 && chunks_.empty() ? 1 : 0);
     const std::size_t in_first = std::min(size_ + extra, kChunk) - std::min(size_, kChunk);
     const std::size_t first = in_first > 0 ? in_first * sizeof(T) + kPageBytes : 0;
     // The pointer vector may double too (8 bytes a chunk: 16 KiB at 4 GiB of records).
     const std::size_t pointers = chunks_.size() + chunks > chunks_.capacity()
                                      ? 2 * std::max(chunks_.capacity(), chunks) * sizeof(chunks_[0])
                                      : 0;
-    return chunks * kChunkBytes + first + pointers;
+    return whole * kChunkBytes + first + pointers;
   }
 
  private:
