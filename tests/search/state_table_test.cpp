@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -55,6 +56,16 @@ TEST(StateTable, MatchesUnorderedMap) {
   EXPECT_GE(table.bytes(), table.size() * (sizeof(SearchNode) + 16));
 }
 
+/// The dense index's pages as the table stores them: 1-KiB blocks (a page of the flat array
+/// takes 16) in 2-MiB chunks; `blocks` of them held.
+ChunkedVector<std::array<std::uint32_t, StateTable::kDirectoryPageKeys>> pageBlocks(
+    std::size_t blocks) {
+  ChunkedVector<std::array<std::uint32_t, StateTable::kDirectoryPageKeys>> held;
+  for (std::size_t i = 0; i < blocks; ++i) held.push_back({});
+  return held;
+}
+constexpr std::size_t kFlatPageBlocks = StateTable::kPageKeys / StateTable::kDirectoryPageKeys;
+
 TEST(StateTable, DenseMatchesUnorderedMap) {
   constexpr std::uint64_t kBound = std::uint64_t{1} << 18;
   std::mt19937_64 rng(11);
@@ -77,8 +88,9 @@ TEST(StateTable, DenseMatchesUnorderedMap) {
   const std::size_t pages = kBound / StateTable::kPageKeys;
   ChunkedVector<SearchNode> records;
   for (std::size_t i = 0; i < table.size(); ++i) records.push_back(SearchNode::fresh(0));
-  EXPECT_EQ(table.bytes(), records.bytes() + pages * (StateTable::kPageKeys * 4 + sizeof(void*)));
-  EXPECT_EQ(table.growthBytes(3), records.growthBytes(3) + 3 * StateTable::kPageKeys * 4);
+  const auto blocks = pageBlocks(pages * kFlatPageBlocks);
+  EXPECT_EQ(table.bytes(), records.bytes() + blocks.bytes() + pages * sizeof(void*));
+  EXPECT_EQ(table.growthBytes(3), records.growthBytes(3) + blocks.growthBytes(3 * kFlatPageBlocks));
 }
 
 TEST(StateTable, DenseIndexPaysOnlyForThePagesReached) {
@@ -95,7 +107,7 @@ TEST(StateTable, DenseIndexPaysOnlyForThePagesReached) {
   EXPECT_FALSE(inserted);
   const std::size_t pointers = kBound / StateTable::kPageKeys * sizeof(void*);
   const std::size_t records = (1001 * sizeof(SearchNode) + 4095) / 4096 * 4096 + sizeof(void*);
-  EXPECT_EQ(table.bytes(), records + 2 * StateTable::kPageKeys * 4 + pointers);
+  EXPECT_EQ(table.bytes(), records + pageBlocks(2 * kFlatPageBlocks).bytes() + pointers);
 }
 
 TEST(StateTable, DenseIndexCoversA4LinkLattice) {
@@ -125,12 +137,12 @@ TEST(StateTable, DenseIndexCoversA4LinkLattice) {
   for (std::size_t i = 0; i < table.size(); ++i) records.push_back(SearchNode::fresh(0));
   const std::size_t pointers =
       kBound / StateTable::kDirectoryPageKeys / StateTable::kDirectoryPages;
-  EXPECT_EQ(table.bytes(), records.bytes() + pages.size() * StateTable::kDirectoryPageKeys * 4 +
+  const auto blocks = pageBlocks(pages.size());
+  EXPECT_EQ(table.bytes(), records.bytes() + blocks.bytes() +
                                6 * StateTable::kDirectoryPages * sizeof(void*) +
                                pointers * sizeof(void*));
-  EXPECT_EQ(table.growthBytes(3),
-            records.growthBytes(3) + 3 * (StateTable::kDirectoryPageKeys * 4 +
-                                          StateTable::kDirectoryPages * sizeof(void*)));
+  EXPECT_EQ(table.growthBytes(3), records.growthBytes(3) + blocks.growthBytes(3) +
+                                      3 * StateTable::kDirectoryPages * sizeof(void*));
 }
 
 TEST(StateTable, LargeOrUnknownBoundsHash) {
