@@ -36,6 +36,9 @@ class RecordingProblem : public SearchProblem {
   bool isGoal(StateKey state) override;
   double heuristic(StateKey state) override;
   std::uint64_t keyBound() const override { return inner_.keyBound(); }
+  bool indexesStates() const override { return inner_.indexesStates(); }
+  std::uint32_t stateIndex(StateKey state) override { return inner_.stateIndex(state); }
+  std::size_t indexedStates() const override { return inner_.indexedStates(); }
   std::size_t memoryBytes() const override;
   std::size_t memoryGrowthBound() const override;
 

@@ -102,6 +102,70 @@ INSTANTIATE_TEST_SUITE_P(Lattice, MatchesBruteForce,
                                            Case{2, 32, true, 1.0, 8, 1},
                                            Case{3, 16, false, -1, 6, 1}));
 
+/// The lattice problem with its state indices hidden: the search then keys its own table.
+class KeyedOnly : public SearchProblem {
+ public:
+  explicit KeyedOnly(LatticeProblem& inner) : inner_(inner) {}
+  void successors(StateKey state, std::vector<Successor>& out) override {
+    inner_.successors(state, out);
+    for (Successor& s : out) s.index = kNoStateIndex;
+  }
+  bool isEdgeValid(StateKey from, StateKey to) override { return inner_.isEdgeValid(from, to); }
+  bool isGoal(StateKey state) override { return inner_.isGoal(state); }
+  double heuristic(StateKey state) override { return inner_.heuristic(state); }
+  std::uint64_t keyBound() const override { return inner_.keyBound(); }
+
+ private:
+  LatticeProblem& inner_;
+};
+
+// The search keeps its nodes by the collision cache's indices (SearchProblem::indexesStates)
+// and searches exactly as with its own table of keys: the same path, expansions, pushes and
+// edge checks, eager and lazy, weighted or not, at one and at several checks per step, also
+// with a cost model whose states carry their action (no indices then).
+TEST(LatticeProblem, SearchesAlikeByIndexAndByKey) {
+  std::mt19937 rng(21);
+  const Lattice lattice(16, test::toyJointRanges(3));
+  int solved = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    ToyArm arm({0.7, 0.7, 0.6}, ToyArm::randomDiscs(rng, 6, 2.2, 0.1, 0.4));
+    const LatticeConfig start = randomFree(rng, lattice, arm);
+    const LatticeConfig goal = randomFree(rng, lattice, arm);
+    for (int checks : {1, 4}) {
+      for (bool smooth : {false, true}) {
+        for (double weight : {1.0, 2.5}) {
+          for (bool lazy : {false, true}) {
+            LatticeProblemOptions po;
+            po.checks_per_step = checks;
+            po.cost = smooth ? CostModel::smooth(0.5) : CostModel::unit();
+            const double step = maxEndEffectorStep(arm.reachFromJoint(), lattice.delta());
+            LatticeProblem indexed(lattice, arm, ConfigurationGoal{goal}, po, step);
+            LatticeProblem keyed_inner(lattice, arm, ConfigurationGoal{goal}, po, step);
+            KeyedOnly keyed(keyed_inner);
+            ASSERT_EQ(indexed.indexesStates(), !smooth);
+            SearchOptions so;
+            so.weight = weight;
+            so.lazy = lazy;
+            const SearchResult a = bestFirstSearch(indexed, indexed.startKey(start), so);
+            const SearchResult b = bestFirstSearch(keyed, keyed_inner.startKey(start), so);
+            SCOPED_TRACE("trial " + std::to_string(trial) + " checks " + std::to_string(checks) +
+                         (smooth ? " smooth" : " unit") + " w " + std::to_string(weight) +
+                         (lazy ? " lazy" : " eager"));
+            EXPECT_EQ(a.status, b.status);
+            EXPECT_EQ(a.path, b.path);
+            EXPECT_EQ(a.cost, b.cost);
+            EXPECT_EQ(a.stats.expansions, b.stats.expansions);
+            EXPECT_EQ(a.stats.generated, b.stats.generated);
+            EXPECT_EQ(a.stats.edge_evaluations, b.stats.edge_evaluations);
+            solved += a.status == SearchStatus::kSolved;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(solved, 16);
+}
+
 // The heuristics are consistent on every edge of a whole lattice: h(s) <= c(s, s') + h(s').
 TEST(LatticeProblem, HeuristicsAreConsistentEverywhere) {
   std::mt19937 rng(5);

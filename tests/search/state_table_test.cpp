@@ -16,9 +16,12 @@
 namespace mpm::detail {
 namespace {
 
+/// The table of the search's own keys (not indexed by the problem).
+using Table = StateTable::Keys;
+
 TEST(StateTable, MatchesUnorderedMap) {
   std::mt19937_64 rng(7);
-  StateTable table(4);  // start tiny so the test crosses many growths
+  Table table(4);  // start tiny so the test crosses many growths
   std::unordered_map<StateKey, std::uint32_t> reference;
   std::vector<StateKey> keys;
   for (int i = 0; i < 200000; ++i) {
@@ -58,18 +61,17 @@ TEST(StateTable, MatchesUnorderedMap) {
 
 /// The dense index's pages as the table stores them: 1-KiB blocks (a page of the flat array
 /// takes 16) in 2-MiB chunks; `blocks` of them held.
-ChunkedVector<std::array<std::uint32_t, StateTable::kDirectoryPageKeys>> pageBlocks(
-    std::size_t blocks) {
-  ChunkedVector<std::array<std::uint32_t, StateTable::kDirectoryPageKeys>> held;
+ChunkedVector<std::array<std::uint32_t, Table::kDirectoryPageKeys>> pageBlocks(std::size_t blocks) {
+  ChunkedVector<std::array<std::uint32_t, Table::kDirectoryPageKeys>> held;
   for (std::size_t i = 0; i < blocks; ++i) held.push_back({});
   return held;
 }
-constexpr std::size_t kFlatPageBlocks = StateTable::kPageKeys / StateTable::kDirectoryPageKeys;
+constexpr std::size_t kFlatPageBlocks = Table::kPageKeys / Table::kDirectoryPageKeys;
 
 TEST(StateTable, DenseMatchesUnorderedMap) {
   constexpr std::uint64_t kBound = std::uint64_t{1} << 18;
   std::mt19937_64 rng(11);
-  StateTable table(4, kBound);
+  Table table(4, kBound);
   ASSERT_TRUE(table.dense());
   std::unordered_map<StateKey, std::uint32_t> reference;
   for (int i = 0; i < 100000; ++i) {
@@ -85,7 +87,7 @@ TEST(StateTable, DenseMatchesUnorderedMap) {
   EXPECT_EQ(table.size(), reference.size());
   // 100,000 draws from 2^18 keys reach all 64 pages of the index; the records take their
   // chunks, and growing never doubles anything.
-  const std::size_t pages = kBound / StateTable::kPageKeys;
+  const std::size_t pages = kBound / Table::kPageKeys;
   ChunkedVector<SearchNode> records;
   for (std::size_t i = 0; i < table.size(); ++i) records.push_back(SearchNode::fresh(0));
   const auto blocks = pageBlocks(pages * kFlatPageBlocks);
@@ -97,7 +99,7 @@ TEST(StateTable, DenseIndexPaysOnlyForThePagesReached) {
   // A lattice's packed keys leave values unused (a 257-value joint takes 9 bits): a bound of
   // 2^26 with keys in one corner of it allocates one 16-KiB page of index, not 256 MiB.
   constexpr std::uint64_t kBound = std::uint64_t{1} << 26;
-  StateTable table(4, kBound);
+  Table table(4, kBound);
   ASSERT_TRUE(table.dense());
   for (StateKey key = 0; key < 1000; ++key) table.findOrInsert(key);
   bool inserted = false;
@@ -105,7 +107,7 @@ TEST(StateTable, DenseIndexPaysOnlyForThePagesReached) {
   EXPECT_TRUE(inserted);
   EXPECT_EQ(table.findOrInsert(17, inserted), 17u);
   EXPECT_FALSE(inserted);
-  const std::size_t pointers = kBound / StateTable::kPageKeys * sizeof(void*);
+  const std::size_t pointers = kBound / Table::kPageKeys * sizeof(void*);
   const std::size_t records = (1001 * sizeof(SearchNode) + 4095) / 4096 * 4096 + sizeof(void*);
   EXPECT_EQ(table.bytes(), records + pageBlocks(2 * kFlatPageBlocks).bytes() + pointers);
 }
@@ -114,7 +116,7 @@ TEST(StateTable, DenseIndexCoversA4LinkLattice) {
   // 2^35 keys (8 + 9 + 9 + 9 bits): pages in directories, made as keys reach them. Keys in a
   // few blobs, as a search's, and at both ends of the range, against a hash map.
   constexpr std::uint64_t kBound = std::uint64_t{1} << 35;
-  StateTable table(4, kBound);
+  Table table(4, kBound);
   ASSERT_TRUE(table.dense());
   std::mt19937_64 rng(9);
   std::unordered_map<StateKey, std::uint32_t> reference;
@@ -132,27 +134,26 @@ TEST(StateTable, DenseIndexCoversA4LinkLattice) {
   // Six directories (the two ends and four blobs, each within one) and their pointers,
   // 2^35 / 256 / 512 of them: 2 MiB, not the 1 GiB of one pointer per page.
   std::set<StateKey> pages;
-  for (const auto& [key, index] : reference) pages.insert(key / StateTable::kDirectoryPageKeys);
+  for (const auto& [key, index] : reference) pages.insert(key / Table::kDirectoryPageKeys);
   ChunkedVector<SearchNode> records;
   for (std::size_t i = 0; i < table.size(); ++i) records.push_back(SearchNode::fresh(0));
-  const std::size_t pointers =
-      kBound / StateTable::kDirectoryPageKeys / StateTable::kDirectoryPages;
+  const std::size_t pointers = kBound / Table::kDirectoryPageKeys / Table::kDirectoryPages;
   const auto blocks = pageBlocks(pages.size());
   EXPECT_EQ(table.bytes(), records.bytes() + blocks.bytes() +
-                               6 * StateTable::kDirectoryPages * sizeof(void*) +
+                               6 * Table::kDirectoryPages * sizeof(void*) +
                                pointers * sizeof(void*));
   EXPECT_EQ(table.growthBytes(3), records.growthBytes(3) + blocks.growthBytes(3) +
-                                      3 * StateTable::kDirectoryPages * sizeof(void*));
+                                      3 * Table::kDirectoryPages * sizeof(void*));
 }
 
 TEST(StateTable, LargeOrUnknownBoundsHash) {
-  EXPECT_FALSE(StateTable(4).dense());
-  EXPECT_FALSE(StateTable(4, StateTable::kMaxDenseKeys + 1).dense());
-  EXPECT_TRUE(StateTable(4, StateTable::kMaxDenseKeys).dense());
+  EXPECT_FALSE(Table(4).dense());
+  EXPECT_FALSE(Table(4, Table::kMaxDenseKeys + 1).dense());
+  EXPECT_TRUE(Table(4, Table::kMaxDenseKeys).dense());
 }
 
 TEST(StateTable, FreshNodeDefaults) {
-  StateTable table(16);
+  Table table(16);
   bool inserted = false;
   const std::uint32_t index = table.findOrInsert(std::numeric_limits<StateKey>::max(), inserted);
   EXPECT_TRUE(inserted);
@@ -161,6 +162,33 @@ TEST(StateTable, FreshNodeDefaults) {
   EXPECT_EQ(node.g, std::numeric_limits<double>::infinity());
   EXPECT_EQ(node.parent, kNoNode);
   EXPECT_FALSE(node.closed());
+}
+
+TEST(StateTable, ByIndexKeepsANodePerProblemIndex) {
+  // The problem's indices name the nodes; indices it handed out before the search met them
+  // (an earlier search's, say) get fresh nodes, keyed when first met.
+  StateTable table(16, 1 << 10, true);
+  ASSERT_TRUE(table.byIndex());
+  EXPECT_EQ(table.findOrInsert(700, 3), 3u);
+  EXPECT_EQ(table.size(), 4u);
+  EXPECT_EQ(table[3].key, 700u);
+  EXPECT_EQ(table[3].g, std::numeric_limits<double>::infinity());
+  table[3].g = 5.0;
+  EXPECT_EQ(table.findOrInsert(700, 3), 3u);
+  EXPECT_EQ(table[3].g, 5.0) << "met again: the same node";
+  EXPECT_EQ(table.findOrInsert(12, 0), 0u);
+  EXPECT_EQ(table[0].key, 12u);
+  EXPECT_EQ(table.size(), 4u);
+  EXPECT_EQ(table[1].parent, kNoNode);
+  EXPECT_FALSE(table[1].closed());
+  // Its memory is the nodes' (no index of keys), and a growth bound covers every index the
+  // problem may hand out meanwhile.
+  ChunkedVector<SearchNode> nodes;
+  for (int i = 0; i < 4; ++i) nodes.push_back(SearchNode::fresh(0));
+  EXPECT_EQ(table.bytes(), nodes.bytes());
+  EXPECT_EQ(table.growthBytes(8, 4), 0u);
+  EXPECT_EQ(table.growthBytes(8, 100000), nodes.growthBytes(100000 - 4));
+  EXPECT_GE(table.growthBytes(8, 100000), (100000 - 4) * sizeof(SearchNode));
 }
 
 }  // namespace

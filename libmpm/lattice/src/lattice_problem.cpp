@@ -90,17 +90,18 @@ bool LatticeProblem::isFree(std::uint32_t index, const int* config) {
 }
 
 bool LatticeProblem::isMoveFree(const int* config, int action) {
-  return isMoveFree(vertex(config), config, action);
+  return isMoveFree(vertex(config), config, action, kNoVertex);
 }
 
-bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action) {
+bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action,
+                                std::uint32_t end_hint) {
   const std::uint32_t bit = std::uint32_t{1} << action;
   if (vertices_[v].edges_checked & bit) return (vertices_[v].edges_free & bit) != 0;
   const std::size_t dof = lattice_.dof();
   std::copy(config, config + dof, scratch2_.begin());
   bool free = lattice_.applyAction(scratch2_.data(), action);
   if (free) {
-    const std::uint32_t end = vertex(scratch2_.data());
+    const std::uint32_t end = end_hint != kNoVertex ? end_hint : vertex(scratch2_.data());
     const unsigned end_status = vertices_[end].status;
     const int joint = Lattice::actionJoint(action);
     const double delta = lattice_.delta();
@@ -176,8 +177,12 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
     expanded_successor_[a] = kNoKey;
     if (lattice_.applyAction(config, a)) {
       expanded_successor_[a] = stateKey(config, a);
+      // The state is its configuration: its record's index is the search's node index.
+      expanded_index_[a] =
+          keep_action_ ? kNoVertex : vertices_.findOrInsert(expanded_successor_[a]);
       next->state = expanded_successor_[a];
       next->cost = options_.cost.cost(a, prev, none);
+      next->index = expanded_index_[a];
       ++next;
       config[i] = saved;
     }
@@ -186,24 +191,31 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
 }
 
 bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
+  // The eager search checks the edges of the state it has just expanded: their actions are
+  // known without decoding either end, and their ends' records too if indexesStates().
+  int action = -1;
+  if (from == expanded_) {
+    for (int a = 0; a < lattice_.numActions(); ++a) {
+      if (expanded_successor_[a] == to) {
+        action = a;
+        break;
+      }
+    }
+  }
+  const std::uint32_t end_hint = action >= 0 && !keep_action_ ? expanded_index_[action] : kNoVertex;
   // At one check per step a move's only sample is its end (its start is free: the search
   // reached it by a free move, or it is the start), so a move is free iff its end is: one
   // look-up of the end, none of the start and no edge bits (isMoveFree's answer, cheaper).
   if (options_.checks_per_step == 1) {
-    const std::uint32_t end = vertices_.findOrInsert(lattice_.configurationKey(to));
+    const std::uint32_t end =
+        end_hint != kNoVertex ? end_hint : vertices_.findOrInsert(lattice_.configurationKey(to));
     if (vertices_[end].status != kUnknown) return vertices_[end].status == kFree;
     lattice_.decode(to, scratch2_.data());
     return isFree(end, scratch2_.data());
   }
-  // The eager search checks the edges of the state it has just expanded: their actions are
-  // known without decoding either end.
-  if (from == expanded_) {
-    for (int a = 0; a < lattice_.numActions(); ++a) {
-      if (expanded_successor_[a] == to) {
-        if (expanded_vertex_ == kNoVertex) expanded_vertex_ = vertex(expanded_config_.data());
-        return isMoveFree(expanded_vertex_, expanded_config_.data(), a);
-      }
-    }
+  if (action >= 0) {
+    if (expanded_vertex_ == kNoVertex) expanded_vertex_ = vertex(expanded_config_.data());
+    return isMoveFree(expanded_vertex_, expanded_config_.data(), action, end_hint);
   }
   lattice_.decode(from, scratch_.data());
   lattice_.decode(to, scratch2_.data());

@@ -81,7 +81,9 @@ class Search {
 
  public:
   Search(SearchProblem& problem, const SearchOptions& options)
-      : problem_(problem), options_(options), table_(kInitialStates, problem.keyBound()) {
+      : problem_(problem),
+        options_(options),
+        table_(kInitialStates, problem.keyBound(), problem.indexesStates()) {
     open_.reserve(kInitialStates);
     successors_.reserve(64);
     successor_nodes_.reserve(64);
@@ -112,8 +114,8 @@ class Search {
 
  private:
   SearchStatus loop(StateKey start) {
-    bool inserted = false;
-    const std::uint32_t s = table_.findOrInsert(start, inserted);
+    const std::uint32_t s =
+        table_.findOrInsert(start, table_.byIndex() ? problem_.stateIndex(start) : kNoStateIndex);
     table_[s].g = 0.0;
     push(OpenEntry{options_.weight * problem_.heuristic(start), 0.0, 0, s, kNoNode});
     stats_.max_open = 1;  // later sizes are sampled after each expansion, the only growth
@@ -240,8 +242,7 @@ class Search {
     bool duplicates = false;
     for (std::size_t i = 0; i < successors_.size(); ++i) {
       assert(successors_[i].cost > 0.0 && std::isfinite(successors_[i].cost));
-      bool inserted = false;
-      const std::uint32_t n = table_.findOrInsert(successors_[i].state, inserted);
+      const std::uint32_t n = table_.findOrInsert(successors_[i].state, successors_[i].index);
       SearchNode& node = table_[n];
       if (node.closed()) {
         successor_nodes_[i] = kNoNode;
@@ -323,7 +324,8 @@ class Search {
   /// as the largest successor list so far allows (the successor buffer's capacity).
   Parts partGrowth() const {
     const std::size_t k = std::max<std::size_t>(successors_.capacity(), 1);
-    return {table_.growthBytes(k), open_.growthBytes(k), problem_.memoryGrowthBound()};
+    return {table_.growthBytes(k, problem_.indexedStates() + 2 * k), open_.growthBytes(k),
+            problem_.memoryGrowthBound()};
   }
   Parts partBytes() const { return {table_.bytes(), open_.bytes(), problem_.memoryBytes()}; }
 

@@ -1,15 +1,25 @@
 #pragma once
-// The states a search has seen: a KeyTable (mpm/search/key_table.h) of search nodes.
+// The states a search has seen, as dense node indices in order of first sight.
+//
+// Two ways to number them. By default the search's own KeyTable of search nodes
+// (mpm/search/key_table.h) looks each key up. A problem that numbers its states itself
+// (SearchProblem::indexesStates, as the lattice does with its collision cache) hands each
+// successor's index over, and the nodes then sit in an array by that index: one look-up
+// of a key per successor instead of two, the problem's and the search's.
 //
 // Memory (for the "memory per stored search node" figure): a SearchNode is 24 bytes (key,
-// g, parent, mark), in chunks that never double. A dense table (a lattice of up to 2^28
+// g, parent, mark), in chunks that never double. A dense table (a lattice of up to 2^36
 // keys) adds 4 bytes of index per key in the pages the search reaches: about 28 bytes per
 // state. A hashed one adds a slot of 8 bytes with the table at most half full, 16 to 32
-// bytes per state: 40 to 56.
+// bytes per state: 40 to 56. By the problem's index: 24 bytes per index the problem has
+// handed out, the problem's own table counted apart (SearchProblem::memoryBytes).
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
+#include "mpm/search/chunked_vector.h"
 #include "mpm/search/key_table.h"
 #include "mpm/search/search_problem.h"
 
@@ -40,8 +50,54 @@ struct SearchNode {
 };
 static_assert(sizeof(SearchNode) == 24, "the documented memory figures assume 24 bytes");
 
-/// The search's states: dense node indices, in order of first sight.
-using StateTable = KeyTable<SearchNode>;
-static_assert(StateTable::kNone == kNoNode, "a node index and a table index are one thing");
+class StateTable {
+ public:
+  using Keys = KeyTable<SearchNode>;
+  static constexpr std::size_t kMaxRecords = Keys::kMaxRecords;
+  static_assert(Keys::kNone == kNoNode && kNoStateIndex == kNoNode,
+                "a node index, a table index and a problem's index are one thing");
+
+  /// By the problem's indices if `by_index`, else a KeyTable for `expected_records` keys
+  /// below `key_bound` (KeyTable's constructor).
+  StateTable(std::size_t expected_records, std::uint64_t key_bound, bool by_index)
+      : by_index_(by_index), keys_(by_index ? 0 : expected_records, by_index ? 0 : key_bound) {}
+
+  bool byIndex() const { return by_index_; }
+
+  /// The node of `key`, whose problem index is `index` (read only by index), made fresh if
+  /// it is new.
+  std::uint32_t findOrInsert(StateKey key, std::uint32_t index) {
+    if (!by_index_) return keys_.findOrInsert(key);
+    // Indices the search has not met yet (the problem met them first, or in an earlier
+    // search) get nodes too; a node's key is set when the search first meets it.
+    while (nodes_.size() <= index) nodes_.push_back(SearchNode::fresh(kUnmet));
+    SearchNode& node = nodes_[index];
+    if (node.key == kUnmet) node.key = key;
+    return index;
+  }
+
+  SearchNode& operator[](std::uint32_t n) { return by_index_ ? nodes_[n] : keys_[n]; }
+  const SearchNode& operator[](std::uint32_t n) const { return by_index_ ? nodes_[n] : keys_[n]; }
+
+  /// Nodes held (by index: one per index up to the largest met).
+  std::size_t size() const { return by_index_ ? nodes_.size() : keys_.size(); }
+  std::size_t bytes() const { return by_index_ ? nodes_.bytes() : keys_.bytes(); }
+  /// At most how much more memory meeting `extra` more states takes: by key, their records;
+  /// by index, nodes for every index below `indexed` (as far as the problem's count can
+  /// reach meanwhile) that has none yet.
+  std::size_t growthBytes(std::size_t extra, std::size_t indexed) const {
+    if (!by_index_) return keys_.growthBytes(extra);
+    return nodes_.growthBytes(std::max(indexed, nodes_.size()) - nodes_.size());
+  }
+
+ private:
+  /// The key of a node whose index the search has not met. No problem that indexes its
+  /// states uses it (the lattice's keys stay far below it).
+  static constexpr StateKey kUnmet = ~StateKey{0};
+
+  bool by_index_;
+  Keys keys_;
+  ChunkedVector<SearchNode> nodes_;
+};
 
 }  // namespace mpm::detail

@@ -47,6 +47,14 @@ class LatticeProblem : public SearchProblem {
   bool isGoal(StateKey state) override;
   double heuristic(StateKey state) override;
   std::uint64_t keyBound() const override { return lattice_.keyBound(keep_action_); }
+  /// The collision cache numbers configurations: when a state is its configuration (the
+  /// key keeps no action), the search indexes its nodes by that number (SearchProblem::
+  /// indexesStates) and one look-up per successor serves both.
+  bool indexesStates() const override { return !keep_action_; }
+  std::uint32_t stateIndex(StateKey state) override {
+    return vertices_.findOrInsert(lattice_.configurationKey(state));
+  }
+  std::size_t indexedStates() const override { return vertices_.size(); }
   /// The vertex and edge cache (its capacity).
   std::size_t memoryBytes() const override;
   /// One expansion records at most its successors' and their moves' end configurations.
@@ -107,7 +115,8 @@ class LatticeProblem : public SearchProblem {
   /// isFree and isMoveFree for a configuration whose record index is known: the eager
   /// search checks every edge of the state it expands, whose record successors() looked up.
   bool isFree(std::uint32_t index, const int* config);
-  bool isMoveFree(std::uint32_t index, const int* config, int action);
+  /// `end` is the record of the move's end if known, else kNoVertex.
+  bool isMoveFree(std::uint32_t index, const int* config, int action, std::uint32_t end);
   bool checkConfiguration(const double* q);
 
   const Lattice& lattice_;
@@ -128,6 +137,7 @@ class LatticeProblem : public SearchProblem {
   StateKey goal_key_ = 0;  ///< a cfg goal's configuration, encoded with no action
   std::vector<int> expanded_config_;
   std::array<StateKey, 32> expanded_successor_{};
+  std::array<std::uint32_t, 32> expanded_index_{};  ///< their records, if indexesStates()
   std::vector<double> q_;
   KeyTable<Vertex> vertices_;
   std::optional<PrefixDistance> prefix_;

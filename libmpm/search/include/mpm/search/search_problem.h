@@ -14,10 +14,14 @@ namespace mpm {
 /// the previous action) packed into 64 bits by the domain.
 using StateKey = std::uint64_t;
 
+/// No state index (SearchProblem::indexesStates).
+inline constexpr std::uint32_t kNoStateIndex = 0xffffffffu;
+
 /// One outgoing edge, not yet checked for validity.
 struct Successor {
   StateKey state;
-  double cost;  ///< > 0, finite
+  double cost;                          ///< > 0, finite
+  std::uint32_t index = kNoStateIndex;  ///< the state's index, if the problem indexes states
 };
 
 class SearchProblem {
@@ -41,6 +45,20 @@ class SearchProblem {
   /// A bound every key of this problem stays below, if it is small (the search then
   /// indexes its states by key instead of hashing, see KeyTable); 0 if unknown.
   virtual std::uint64_t keyBound() const { return 0; }
+
+  /// Whether the problem numbers its states itself: 0, 1, 2, ... in about the order the
+  /// search meets them, one number per key for the problem's life, below kNoStateIndex.
+  /// Then every Successor carries its state's index, stateIndex() gives the start's, and
+  /// the search keeps its nodes in an array by that index instead of looking each key up
+  /// in a table of its own (SMPL's split: the graph interns states, the search indexes).
+  /// A problem that keeps a table of its states anyway (a collision cache) saves the
+  /// search one look-up per successor so.
+  virtual bool indexesStates() const { return false; }
+  /// The index of `state`; called only if indexesStates().
+  virtual std::uint32_t stateIndex(StateKey /*state*/) { return kNoStateIndex; }
+  /// How many indices are taken so far (all below this); if indexesStates(), one expansion
+  /// adds at most twice its successors to it, the bound memory limits are predicted with.
+  virtual std::size_t indexedStates() const { return 0; }
 
   /// Bytes the problem holds on the search's behalf (caches of collision results and the
   /// like); counted against SearchOptions::max_memory_bytes and in stats.memory_bytes.
