@@ -788,6 +788,53 @@ TEST_P(ClearanceBounds, AreTrueLowerBounds) {
   EXPECT_GT(certified, 50);
 }
 
+// A query a few lattice steps from the last computed one may be answered from it (every
+// joint may turn past the horizon): then the computed answer is at least the horizon too,
+// and MuJoCo finds no contact along those turns. Otherwise the answer is the computed one.
+TEST_P(ClearanceBounds, FromTheLastComputedQueryAreTrueLowerBounds) {
+  const auto scene = shippedScene(GetParam().robot, GetParam().map);
+  PlanarArmChecker walker(scene);  // walks the lattice, answering from its anchor when it can
+  PlanarArmChecker fresh(scene);   // computes every answer
+  CollisionChecker mujoco(scene);
+  const std::size_t dof = scene->dof();
+  const double step = 2 * M_PI / 256;
+  const double horizon = 1.01 * step;  // the lattice's
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<std::size_t> joint(0, dof - 1);
+  std::uniform_int_distribution<int> sign(0, 1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uint64_t asked = 0;
+  for (int walk = 0; walk < scaled(60); ++walk) {
+    auto q = randomConfiguration(rng, *scene);
+    for (int s = 0; s < 40; ++s) {
+      auto next = q;
+      next[joint(rng)] += sign(rng) ? step : -step;
+      if (mujoco.isColliding(next.data())) continue;  // the lattice asks at free ones
+      q = next;
+      std::vector<double> got(dof), computed(dof);
+      walker.jointClearance(q.data(), horizon, got.data());
+      ++asked;
+      fresh.jointClearance(q.data(), 2 * horizon, computed.data());  // no anchor at this
+      fresh.jointClearance(q.data(), horizon, computed.data());      // horizon: computed
+      for (std::size_t j = 0; j < dof; ++j) {
+        if (got[j] != computed[j]) {
+          ASSERT_EQ(got[j], horizon) << "joint " << j;
+          ASSERT_GE(computed[j], horizon) << "joint " << j;
+        }
+        for (double f : {-1.0 + 1e-9, -unit(rng), unit(rng), 1.0 - 1e-9}) {
+          auto moved = q;
+          moved[j] += f * std::min(got[j], 4.0);
+          ASSERT_FALSE(mujoco.isColliding(moved.data()))
+              << "joint " << j << " turned by " << f << " x " << got[j];
+        }
+      }
+    }
+  }
+  // Some answers came from the anchor, and some were computed.
+  EXPECT_LT(walker.clearanceQueries(), asked);
+  EXPECT_GT(walker.clearanceQueries(), 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Cylinders, ClearanceBounds,
                          ::testing::Values(ShippedCase{"arm2_cylinder", "experiment_first"},
                                            ShippedCase{"arm3_cylinder_paper", "experiment"},

@@ -194,6 +194,7 @@ struct PlanarArmChecker::Model {
     double filter_out2 = 0.0;
     std::uint32_t joints = 0;       // joints that move one geom relative to the other
     std::vector<double> inv_reach;  // per joint: 1 / distance bound from its axis, or 0
+    std::vector<double> reach;      // per joint: that distance bound, or 0
     double min_inv_reach = 0.0;     // min over those joints of inv_reach
     double max_reach = 0.0;         // 1 / min_inv_reach
   };
@@ -299,6 +300,14 @@ struct PlanarArmChecker::Pose {
   // which the pair lets every joint turn past `far_horizon`.
   std::vector<double> far2;
   double far_horizon = std::numeric_limits<double>::quiet_NaN();
+  // jointClearance()'s last computed query (none if anchor_q is empty, or if some pair was
+  // not clear there), which bounds later ones nearby: per pair, its distance less the band,
+  // or for a pair found far apart by its bounding spheres the squared distance of the
+  // centres (anchor_far).
+  std::vector<double> anchor_q;
+  double anchor_horizon = -1.0;
+  std::vector<double> anchor_d;
+  std::vector<char> anchor_far;
 };
 
 // An upper bound on the planar distance between joint `joint`'s axis and any point of
@@ -546,11 +555,13 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     p.filter_out2 = (sum + band) * (sum + band);
     p.joints = a.joints ^ b.joints;
     p.inv_reach.assign(dof, 0.0);
+    p.reach.assign(dof, 0.0);
     p.min_inv_reach = kInfinity;
     for (std::size_t j = 0; j < dof; ++j) {
       if (!(p.joints & (std::uint32_t{1} << j))) continue;
       const Geom& moved = (a.joints & (std::uint32_t{1} << j)) ? a : b;
-      p.inv_reach[j] = 1.0 / reach(m, moved.id, static_cast<int>(j));
+      p.reach[j] = reach(m, moved.id, static_cast<int>(j));
+      p.inv_reach[j] = 1.0 / p.reach[j];
       p.min_inv_reach = std::min(p.min_inv_reach, p.inv_reach[j]);
     }
     p.max_reach = 1.0 / p.min_inv_reach;
@@ -1038,9 +1049,56 @@ void PlanarArmChecker::jointClearance(const double* q, double horizon, double* r
     std::copy(pose.last_radians.begin(), pose.last_radians.end(), radians);
     return;
   }
+  if (anchorCertifies(q, horizon)) {
+    // Every joint may turn past the horizon, which is all the caller asks.
+    std::fill(radians, radians + n, horizon);
+  } else {
+    computeJointClearance(q, horizon, radians);
+  }
+  pose.last_q.assign(q, q + n);
+  pose.last_horizon = horizon;
+  std::copy(radians, radians + n, pose.last_radians.begin());
+}
+
+bool PlanarArmChecker::anchorCertifies(const double* q, double horizon) const {
+  // A joint turned by theta moves no point of a geom farther than reach x theta, so each
+  // pair's distance at q is at least its distance at the anchor less the sum over joints of
+  // reach x |q - anchor|; the pair then lets every joint turn past the horizon if that is
+  // at least horizon x max_reach. A lattice search expands neighbours one after another,
+  // so most of its queries are a step or two from the last computed one, and away from the
+  // obstacles this answers them for a loop over the pairs instead of their distances.
+  const Pose& pose = *pose_;
+  if (pose.anchor_q.empty() || !(pose.anchor_horizon == horizon)) return false;
+  const std::size_t n = dof();
+  std::array<double, 32> moved{};  // at most 32 joints (Model::build)
+  for (std::size_t j = 0; j < n; ++j) moved[j] = std::abs(q[j] - pose.anchor_q[j]);
+  const std::vector<Model::Pair>& pairs = model_->pairs;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Model::Pair& p = pairs[k];
+    if (p.joints == 0) continue;  // nothing moves it: constant_clear_ has its answer
+    double shift = 0.0;
+    for (std::size_t j = 0; j < n; ++j) shift += moved[j] * p.reach[j];
+    const double enough = horizon * p.max_reach;
+    if (pose.anchor_far[k]) {
+      // The centres were this far apart: the geoms, within their bounding spheres, at least
+      // that less the radii, the band and the shift.
+      const double apart = enough + p.tol.band + p.rbound_sum + shift;
+      if (pose.anchor_d[k] < apart * apart) return false;
+    } else if (!(pose.anchor_d[k] - shift >= enough)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void PlanarArmChecker::computeJointClearance(const double* q, double horizon, double* radians) {
+  const std::size_t n = dof();
+  Pose& pose = *pose_;
   ++clearance_queries_;
   computePoses(q);
   const std::vector<Model::Pair>& pairs = model_->pairs;
+  pose.anchor_d.resize(pairs.size());
+  pose.anchor_far.resize(pairs.size());
   if (!(pose.far_horizon == horizon)) {
     pose.far2.resize(pairs.size());
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -1058,16 +1116,22 @@ void PlanarArmChecker::jointClearance(const double* q, double horizon, double* r
     const Model::Pair& p = pairs[k];
     // A pair this far apart (by its bounding spheres) lets every joint turn past the
     // horizon: how much farther does not matter.
-    if (norm2(pose.geoms[p.a].center - pose.geoms[p.b].center) >= pose.far2[k]) {
+    const double centres2 = norm2(pose.geoms[p.a].center - pose.geoms[p.b].center);
+    if (centres2 >= pose.far2[k]) {
       capped |= p.joints;
+      pose.anchor_far[k] = 1;
+      pose.anchor_d[k] = centres2;
       continue;
     }
     const double enough = horizon * p.max_reach + p.tol.band;
+    // At least the distance (Model::distance's answers never exceed it), less the band.
     const double d = model_->distance(pose, p, enough) - p.tol.band;
     if (!(d > 0.0)) {
       clear = false;
       break;
     }
+    pose.anchor_far[k] = 0;
+    pose.anchor_d[k] = d;
     for (std::size_t j = 0; j < n; ++j) {
       if (p.inv_reach[j] > 0.0) radians[j] = std::min(radians[j], d * p.inv_reach[j]);
     }
@@ -1079,9 +1143,13 @@ void PlanarArmChecker::jointClearance(const double* q, double horizon, double* r
       radians[j] = std::min(radians[j], horizon);
     }
   }
-  pose.last_q.assign(q, q + n);
-  pose.last_horizon = horizon;
-  std::copy(radians, radians + n, pose.last_radians.begin());
+  // Where a pair is not clear, no later query can be bounded from here.
+  if (clear) {
+    pose.anchor_q.assign(q, q + n);
+    pose.anchor_horizon = horizon;
+  } else {
+    pose.anchor_q.clear();
+  }
 }
 
 }  // namespace mpm::mujoco

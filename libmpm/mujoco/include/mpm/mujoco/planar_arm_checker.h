@@ -89,7 +89,8 @@ class PlanarArmChecker : public ArmChecker {
 
   /// How many isColliding() calls were answered by MuJoCo.
   std::uint64_t fallbacks() const { return fallbacks_; }
-  /// Calls of clearance() and jointClearance() that computed distances (not memoised).
+  /// Calls of clearance() and jointClearance() that computed distances (not memoised, nor
+  /// bounded from the last computed query).
   std::uint64_t clearanceQueries() const { return clearance_queries_; }
   /// The largest band, in metres: answers this close to touching are left to MuJoCo, and
   /// clearances are this much smaller than the distances. It is 1e-6 of the model's extent
@@ -113,6 +114,10 @@ class PlanarArmChecker : public ArmChecker {
   Verdict classifyAt(const double* q, std::uint32_t skipped);
   Verdict classifyGroup(std::size_t group);
   CollisionChecker& fallback();  // counts the call, makes the checker when first needed
+  // jointClearance(): whether the last computed query (the anchor) alone shows that every
+  // joint may turn past `horizon` at q; the query computed, which becomes the anchor.
+  bool anchorCertifies(const double* q, double horizon) const;
+  void computeJointClearance(const double* q, double horizon, double* radians);
 
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<Model> model_;
