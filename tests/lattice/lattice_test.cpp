@@ -82,6 +82,71 @@ TEST(Lattice, KeysRoundTrip) {
   }
 }
 
+// Up to 2^28 configurations a key is the joints' values one after another; above, the
+// lowest 2 dof bits are the two low bits of every value, so that a block of 4 values per
+// joint (a 4-link lattice's 256, one page of the state tables' direct index) shares the
+// rest of the key. Either way the keys round-trip and stay below keyBound().
+TEST(Lattice, LargeLatticesKeepBlocksOfNeighboursTogether) {
+  const Lattice small(256, arm(3));  // 8 + 9 + 9 bits
+  EXPECT_FALSE(small.blocked());
+  EXPECT_EQ(small.encode({-128, -128, -128}, 0), 0u);
+  EXPECT_EQ(small.encode({-127, -128, -128}, 0), 1u);
+  EXPECT_EQ(small.encode({-128, -127, -128}, 0), StateKey{1} << 8);
+  EXPECT_EQ(small.encode({-128, -128, -127}, 0), StateKey{1} << 17);
+
+  const Lattice large(256, arm(4));  // 8 + 9 + 9 + 9 bits
+  ASSERT_TRUE(large.blocked());
+  EXPECT_EQ(large.keyBound(false), std::uint64_t{1} << 35);
+  EXPECT_EQ(large.encode({-128, -128, -128, -128}, 0), 0u);
+  EXPECT_EQ(large.encode({-127, -128, -128, -128}, 0), 1u);
+  EXPECT_EQ(large.encode({-128, -127, -128, -128}, 0), 4u);
+  EXPECT_EQ(large.encode({-128, -128, -128, -127}, 0), 64u);
+  EXPECT_EQ(large.encode({-124, -128, -128, -128}, 0), 256u);      // the next block of joint 0
+  EXPECT_EQ(large.encode({-128, -124, -128, -128}, 0), 64u << 8);  // ... of joint 1
+  EXPECT_EQ(large.encode({127, 128, 128, 128}, 0),
+            (3u | 0u << 2 | 0u << 4 | 0u << 6) |
+                (StateKey{63} | StateKey{64} << 6 | StateKey{64} << 13 | StateKey{64} << 20) << 8);
+  // Every configuration of one block: one key prefix, 256 distinct low bytes.
+  std::vector<bool> seen(256, false);
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b)
+      for (int c = 0; c < 4; ++c)
+        for (int d = 0; d < 4; ++d) {
+          const StateKey key = large.encode({8 + a, -20 + b, 4 + c, 100 + d}, 0);
+          EXPECT_EQ(key >> 8, large.encode({8, -20, 4, 100}, 0) >> 8);
+          EXPECT_FALSE(seen[key & 255]);
+          seen[key & 255] = true;
+        }
+
+  // Joints of 1, 2, 3 and 257 values (0, 1, 2 and 9 bits) and a wrapping one, with actions.
+  const double deg = M_PI / 180.0;
+  const Lattice odd(256, {{"one", false, 0.0, 0.0},
+                          {"two", false, 0.0, 1.5 * deg},
+                          {"three", false, -1.5 * deg, 1.5 * deg},
+                          {"wide", false, -180 * deg, 180 * deg},
+                          {"turn", true, 0, 0},
+                          {"wide2", false, -180 * deg, 180 * deg},
+                          {"wide3", false, -180 * deg, 180 * deg}});
+  ASSERT_TRUE(odd.blocked());
+  ASSERT_EQ(odd.maxIndex(0) - odd.minIndex(0), 0);
+  ASSERT_EQ(odd.maxIndex(1) - odd.minIndex(1), 1);
+  ASSERT_EQ(odd.maxIndex(2) - odd.minIndex(2), 2);
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 2000; ++trial) {
+    LatticeConfig c(odd.dof());
+    for (std::size_t i = 0; i < odd.dof(); ++i) {
+      std::uniform_int_distribution<int> d(odd.minIndex(i), odd.maxIndex(i));
+      c[i] = d(rng);
+    }
+    const int prev = static_cast<int>(rng() % (odd.numActions() + 1));
+    const StateKey key = odd.encode(c, prev);
+    ASSERT_EQ(odd.decode(key), c);
+    ASSERT_EQ(odd.previousAction(key), prev);
+    ASSERT_LT(odd.configurationKey(key), odd.keyBound(false));
+    ASSERT_LT(key, odd.keyBound(true));
+  }
+}
+
 TEST(Lattice, KeyMustFit64Bits) {
   std::vector<JointRange> many(7, JointRange{"", true, 0, 0});
   EXPECT_NO_THROW(Lattice(256, std::vector<JointRange>(6, JointRange{"", true, 0, 0})));

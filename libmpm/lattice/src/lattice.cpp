@@ -1,5 +1,6 @@
 #include "mpm/lattice/lattice.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -36,7 +37,7 @@ Lattice::Lattice(int units, std::vector<JointRange> joints)
     throw std::invalid_argument("units must be an even number >= 4, got " + std::to_string(units));
   }
   if (joints_.empty()) throw std::invalid_argument("a lattice needs at least one joint");
-  int shift = 0;
+  std::vector<int> bits;
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     const JointRange& j = joints_[i];
     int lo, hi;
@@ -68,10 +69,28 @@ Lattice::Lattice(int units, std::vector<JointRange> joints)
     }
     min_.push_back(lo);
     max_.push_back(hi);
-    const int bits = bitsFor(static_cast<std::uint64_t>(hi - lo) + 1);
-    shift_.push_back(shift);
-    bits_.push_back(bits);
-    shift += bits;
+    bits.push_back(bitsFor(static_cast<std::uint64_t>(hi - lo) + 1));
+  }
+  // Blocked keys: the block's bits first (2 per joint, fewer for a joint of fewer values),
+  // then the rest of each value. Otherwise the values one after another.
+  int total = 0;
+  for (int b : bits) total += b;
+  constexpr int kBlockedAbove = 28;  // bits of configurations
+  blocked_ = total > kBlockedAbove;
+  const int block_bits = blocked_ ? 2 : 0;
+  int shift = 0;
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    low_bits_.push_back(std::min(bits[i], block_bits));
+    low_shift_.push_back(shift);
+    low_mask_.push_back((StateKey{1} << low_bits_[i]) - 1);
+    shift += low_bits_[i];
+  }
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const int high_bits = bits[i] - low_bits_[i];
+    high_shift_.push_back(shift);
+    // Below 64 bits: a joint of more values than that would not fit the check below.
+    high_mask_.push_back(high_bits >= 63 ? ~StateKey{0} : (StateKey{1} << high_bits) - 1);
+    shift += high_bits;
   }
   action_shift_ = shift;
   const int action_bits = bitsFor(static_cast<std::uint64_t>(numActions()) + 1);

@@ -5,7 +5,15 @@
 // [-units/2, units/2) and is taken modulo units (matching OMPL's SO2 range [-pi, pi)).
 //
 // Search states pack the configuration, plus the previous action for cost models that
-// need it, into one 64-bit key.
+// need it, into one 64-bit key: the joints' values one after another, the action on top.
+// A lattice of more than 2^28 configurations (four joints at 256 units) keeps neighbours
+// together instead: the key's lowest bits are the two low bits of every joint's value (a
+// block of 4 values per joint, 4^dof keys), the rest of each value above them. A 4-link
+// block is then one 256-key page of the state tables' direct index (KeyTable), and most of
+// a state's successors share its page: packed one after another, a 4-link WA* search spent
+// a third of its time waiting for index pages, seven per expansion. Smaller lattices' pages
+// stay in the cache either way, and there the blocked layout's extra shifts cost 2-link
+// searches 7 %.
 
 #include <cstddef>
 #include <cstdint>
@@ -81,7 +89,12 @@ class Lattice {
   StateKey encode(const int* config, int prev_action) const {
     StateKey key = static_cast<StateKey>(prev_action) << action_shift_;
     for (std::size_t i = 0; i < dof(); ++i) {
-      key |= static_cast<StateKey>(config[i] - min_[i]) << shift_[i];
+      const auto v = static_cast<StateKey>(config[i] - min_[i]);
+      if (!blocked_) {
+        key |= v << high_shift_[i];
+      } else {
+        key |= (v & low_mask_[i]) << low_shift_[i] | (v >> low_bits_[i]) << high_shift_[i];
+      }
     }
     return key;
   }
@@ -90,10 +103,13 @@ class Lattice {
   }
   void decode(StateKey key, int* config) const {
     for (std::size_t i = 0; i < dof(); ++i) {
-      const StateKey mask = (StateKey{1} << bits_[i]) - 1;
-      config[i] = static_cast<int>((key >> shift_[i]) & mask) + min_[i];
+      StateKey v = (key >> high_shift_[i]) & high_mask_[i];
+      if (blocked_) v = v << low_bits_[i] | ((key >> low_shift_[i]) & low_mask_[i]);
+      config[i] = static_cast<int>(v) + min_[i];
     }
   }
+  /// Whether keys keep blocks of neighbours together (see the file comment).
+  bool blocked() const { return blocked_; }
   LatticeConfig decode(StateKey key) const;
   int previousAction(StateKey key) const { return static_cast<int>(key >> action_shift_); }
   /// The key with the previous action cleared: identifies the configuration alone.
@@ -110,7 +126,11 @@ class Lattice {
   double delta_;
   std::vector<JointRange> joints_;
   std::vector<int> min_, max_;
-  std::vector<int> shift_, bits_;
+  bool blocked_ = false;
+  // Per joint: where its value's low bits (low_bits_ of them, if blocked_) and the rest sit
+  // in a key.
+  std::vector<int> low_shift_, low_bits_, high_shift_;
+  std::vector<StateKey> low_mask_, high_mask_;
   int action_shift_ = 0;
   StateKey config_mask_ = 0;
 };
