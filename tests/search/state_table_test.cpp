@@ -164,6 +164,31 @@ TEST(StateTable, FreshNodeDefaults) {
   EXPECT_FALSE(node.closed());
 }
 
+// A prefetch is only a hint, but it reads the index to find the address: keys whose page
+// or directory was never made, at both ends of the range, in every mode, change nothing
+// (and under ASan read nothing they should not).
+TEST(StateTable, PrefetchChangesNothing) {
+  for (const std::uint64_t bound :
+       {std::uint64_t{0}, std::uint64_t{1} << 20, std::uint64_t{1} << 35}) {
+    Table table(4, bound);
+    const StateKey top = bound == 0 ? ~StateKey{0} : bound - 1;
+    for (const StateKey key : {StateKey{0}, StateKey{5000}, top}) table.prefetch(key);
+    table.findOrInsert(5000);
+    for (const StateKey key : {StateKey{0}, StateKey{5000}, StateKey{5001}, top}) {
+      table.prefetch(key);
+    }
+    EXPECT_EQ(table.size(), 1u);
+    bool inserted = true;
+    EXPECT_EQ(table.findOrInsert(5000, inserted), 0u);
+    EXPECT_FALSE(inserted);
+  }
+  StateTable by_index(4, 0, true);
+  by_index.prefetch(7, 1000);  // no node yet
+  by_index.findOrInsert(7, 3);
+  by_index.prefetch(7, 3);
+  EXPECT_EQ(by_index.size(), 4u);
+}
+
 TEST(StateTable, ByIndexKeepsANodePerProblemIndex) {
   // The problem's indices name the nodes; indices it handed out before the search met them
   // (an earlier search's, say) get fresh nodes, keyed when first met.

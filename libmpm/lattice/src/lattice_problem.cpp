@@ -177,17 +177,25 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
     expanded_successor_[a] = kNoKey;
     if (lattice_.applyAction(config, a)) {
       expanded_successor_[a] = stateKey(config, a);
-      // The state is its configuration: its record's index is the search's node index.
-      expanded_index_[a] =
-          keep_action_ ? kNoVertex : vertices_.findOrInsert(expanded_successor_[a]);
       next->state = expanded_successor_[a];
       next->cost = options_.cost.cost(a, prev, none);
-      next->index = expanded_index_[a];
+      if (!keep_action_) vertices_.prefetch(next->state);
       ++next;
       config[i] = saved;
     }
   }
   out.resize(static_cast<std::size_t>(next - out.data()));
+  // The state is its configuration: its record's index is the search's node index. Looked
+  // up after all the keys are known and their index entries on their way (prefetch): a
+  // 4-link search's look-ups miss the cache, and waited for one miss after another.
+  for (Successor* s = out.data() + begin; !keep_action_ && s != next; ++s) {
+    s->index = vertices_.findOrInsert(s->state);
+  }
+  for (int a = 0, k = 0; a < lattice_.numActions(); ++a) {
+    expanded_index_[a] = expanded_successor_[a] == kNoKey || keep_action_
+                             ? kNoVertex
+                             : out[begin + static_cast<std::size_t>(k++)].index;
+  }
 }
 
 bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {

@@ -234,6 +234,7 @@ class Search {
     if (successors_.size() > StateTable::kMaxRecords - table_.size()) return false;
     ++stats_.expansions;
 
+    for (const Successor& s : successors_) table_.prefetch(s.state, s.index);
     // Pass 1: resolve keys to nodes (this may grow the table, so no node reference is held
     // across it), drop closed ones and detect a state listed twice by stamping each node
     // with this expansion's number.

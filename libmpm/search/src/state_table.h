@@ -76,6 +76,16 @@ class StateTable {
     return index;
   }
 
+  /// Starts loading the node findOrInsert(key, index) will return (or, by key, the table's
+  /// entry for it): see KeyTable::prefetch.
+  void prefetch(StateKey key, std::uint32_t index) const {
+    if (!by_index_) {
+      keys_.prefetch(key);
+    } else if (index < nodes_.size()) {
+      __builtin_prefetch(&nodes_[index]);
+    }
+  }
+
   SearchNode& operator[](std::uint32_t n) { return by_index_ ? nodes_[n] : keys_[n]; }
   const SearchNode& operator[](std::uint32_t n) const { return by_index_ ? nodes_[n] : keys_[n]; }
 

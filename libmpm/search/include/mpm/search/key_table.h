@@ -139,6 +139,24 @@ class KeyTable {
     return findOrInsert(key, inserted);
   }
 
+  /// Starts loading what findOrInsert(key) will read first (a dense table's index entry,
+  /// if its page exists; a hashed table's home slot), so that a caller with several keys
+  /// to look up waits for their cache misses together rather than one after another.
+  void prefetch(StateKey key) const {
+    if (dense()) {
+      const std::uint64_t page_no = key >> page_shift_;
+      const Page* page = nullptr;
+      if (!flat_.empty()) {
+        page = &flat_[page_no];
+      } else if (const Directory directory = directories_.get()[page_no / kDirectoryPages]) {
+        page = &directory[page_no % kDirectoryPages];
+      }
+      if (page && *page) __builtin_prefetch(*page + (key & (pageKeys() - 1)));
+      return;
+    }
+    __builtin_prefetch(&slots_[static_cast<std::size_t>(mix(key)) & mask_]);
+  }
+
   Record& operator[](std::uint32_t index) { return records_[index]; }
   const Record& operator[](std::uint32_t index) const { return records_[index]; }
 
