@@ -12,16 +12,23 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::s
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
-    const std::string name = a.substr(2);
+    // --name value, or GNU's --name=value (which also lets a value start with '-').
+    const std::size_t equals = a.find('=');
+    const bool attached = equals != std::string::npos;
+    const std::string name = a.substr(2, attached ? equals - 2 : std::string::npos);
     if (flags.count(name)) {
+      if (attached) throw UsageError("option --" + name + " takes no value");
       if (!flags_.insert(name).second) throw UsageError("option --" + name + " given twice");
     } else if (valued.count(name)) {
-      if (i + 1 >= args.size()) throw UsageError("option --" + name + " needs a value");
-      if (!values_.emplace(name, args[++i]).second) {
+      if (!attached && i + 1 >= args.size()) {
+        throw UsageError("option --" + name + " needs a value");
+      }
+      const std::string value = attached ? a.substr(equals + 1) : args[++i];
+      if (!values_.emplace(name, value).second) {
         throw UsageError("option --" + name + " given twice");
       }
     } else {
-      throw UsageError("unknown option '" + a + "'");
+      throw UsageError("unknown option '" + (attached ? "--" + name : a) + "'");
     }
   }
 }

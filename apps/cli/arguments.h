@@ -1,7 +1,7 @@
 #pragma once
-// A small command-line parser for `mpm SUBCOMMAND --option value ... --flag`: every option
-// is declared, unknown ones are usage errors, and typed getters validate the value and name
-// the option in their error.
+// A small command-line parser for `mpm SUBCOMMAND --option value ... --flag` (or
+// `--option=value`): every option is declared, unknown ones are usage errors, and typed
+// getters validate the value and name the option in their error.
 
 #include <map>
 #include <optional>

@@ -88,6 +88,10 @@ TEST(PlanCommand, SameCommandSameAnswer) {
   }
   const auto a = runMpm("plan --start 0,0 --goal-xy -1,1.2 --json");
   EXPECT_EQ(nlohmann::json::parse(a.out)["cost"], 209.0);
+  // GNU's --name=value is the same option, and lets a value start with '-'.
+  const auto c = runMpm("plan --start=0,0 --goal-xy=-1,1.2 --json");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(strip(c.out), strip(a.out));
 }
 
 TEST(PlanCommand, PathOutWritesTheSameJson) {
@@ -174,6 +178,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"--start 0,0 --goal 1,1 --frobnicate", 2, "unknown option '--frobnicate'"},
         BadInput{"--start 0,0 --goal 1,1 --start 1,1", 2, "given twice"},
         BadInput{"--start", 2, "needs a value"},
+        BadInput{"--start=0,0 --goal 1,1 --json=yes", 2, "option --json takes no value"},
+        BadInput{"--start=0,0 --goal=1,1 --speed=3", 2, "unknown option '--speed'"},
+        BadInput{"--start=0,0 --goal 1,1 --start=1,1", 2, "given twice"},
+        BadInput{"--start= --goal 1,1", 2, "--start: '' is not a comma-separated list"},
         BadInput{"--start 0,0 --goal 1,1 --scene /nonexistent.xml", 1,
                  "'/nonexistent.xml' does not exist"},
         BadInput{"--start 0,0 --goal 1,1 --map " + kScenes + "/maps/empty.xml", 2,
