@@ -59,14 +59,13 @@ TEST(StateTable, MatchesUnorderedMap) {
   EXPECT_GE(table.bytes(), table.size() * (sizeof(SearchNode) + 16));
 }
 
-/// The dense index's pages as the table stores them: 1-KiB blocks (a page of the flat array
-/// takes 16) in 2-MiB chunks; `blocks` of them held.
+/// The directories' pages as the table stores them: 1-KiB blocks in 2-MiB chunks; `blocks`
+/// of them held.
 ChunkedVector<std::array<std::uint32_t, Table::kDirectoryPageKeys>> pageBlocks(std::size_t blocks) {
   ChunkedVector<std::array<std::uint32_t, Table::kDirectoryPageKeys>> held;
   for (std::size_t i = 0; i < blocks; ++i) held.push_back({});
   return held;
 }
-constexpr std::size_t kFlatPageBlocks = Table::kPageKeys / Table::kDirectoryPageKeys;
 
 TEST(StateTable, DenseMatchesUnorderedMap) {
   constexpr std::uint64_t kBound = std::uint64_t{1} << 18;
@@ -90,9 +89,8 @@ TEST(StateTable, DenseMatchesUnorderedMap) {
   const std::size_t pages = kBound / Table::kPageKeys;
   ChunkedVector<SearchNode> records;
   for (std::size_t i = 0; i < table.size(); ++i) records.push_back(SearchNode::fresh(0));
-  const auto blocks = pageBlocks(pages * kFlatPageBlocks);
-  EXPECT_EQ(table.bytes(), records.bytes() + blocks.bytes() + pages * sizeof(void*));
-  EXPECT_EQ(table.growthBytes(3), records.growthBytes(3) + blocks.growthBytes(3 * kFlatPageBlocks));
+  EXPECT_EQ(table.bytes(), records.bytes() + pages * (Table::kPageKeys * 4 + sizeof(void*)));
+  EXPECT_EQ(table.growthBytes(3), records.growthBytes(3) + 3 * Table::kPageKeys * 4);
 }
 
 TEST(StateTable, DenseIndexPaysOnlyForThePagesReached) {
@@ -109,7 +107,7 @@ TEST(StateTable, DenseIndexPaysOnlyForThePagesReached) {
   EXPECT_FALSE(inserted);
   const std::size_t pointers = kBound / Table::kPageKeys * sizeof(void*);
   const std::size_t records = (1001 * sizeof(SearchNode) + 4095) / 4096 * 4096 + sizeof(void*);
-  EXPECT_EQ(table.bytes(), records + pageBlocks(2 * kFlatPageBlocks).bytes() + pointers);
+  EXPECT_EQ(table.bytes(), records + 2 * Table::kPageKeys * 4 + pointers);
 }
 
 TEST(StateTable, DenseIndexCoversA4LinkLattice) {

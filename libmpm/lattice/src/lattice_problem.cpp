@@ -21,6 +21,7 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
       expanded_config_(lattice.dof()),
       q_(lattice.dof()),
       vertices_(1 << 12, lattice.keyBound(false)) {
+  prefetch_ = !keep_action_ && lattice_.blocked();
   if (options_.checks_per_step < 1) {
     throw std::invalid_argument("checks per step must be >= 1, got " +
                                 std::to_string(options_.checks_per_step));
@@ -179,22 +180,23 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
       expanded_successor_[a] = stateKey(config, a);
       next->state = expanded_successor_[a];
       next->cost = options_.cost.cost(a, prev, none);
-      if (!keep_action_) vertices_.prefetch(next->state);
+      if (prefetch_) vertices_.prefetch(next->state);
       ++next;
       config[i] = saved;
     }
   }
   out.resize(static_cast<std::size_t>(next - out.data()));
+  if (keep_action_) return;
   // The state is its configuration: its record's index is the search's node index. Looked
-  // up after all the keys are known and their index entries on their way (prefetch): a
-  // 4-link search's look-ups miss the cache, and waited for one miss after another.
-  for (Successor* s = out.data() + begin; !keep_action_ && s != next; ++s) {
-    s->index = vertices_.findOrInsert(s->state);
-  }
-  for (int a = 0, k = 0; a < lattice_.numActions(); ++a) {
-    expanded_index_[a] = expanded_successor_[a] == kNoKey || keep_action_
-                             ? kNoVertex
-                             : out[begin + static_cast<std::size_t>(k++)].index;
+  // up after all the keys are known, so that on a lattice too large for the cache (blocked
+  // keys) their index entries are on their way meanwhile (prefetch): a 4-link search's
+  // look-ups miss the cache, and waited for one miss after another. (Smaller lattices'
+  // tables stay cached, and prefetching cost 2-link searches about 2 %.)
+  Successor* s = out.data() + begin;
+  for (int a = 0; a < lattice_.numActions(); ++a) {
+    if (expanded_successor_[a] == kNoKey) continue;  // never matched by isEdgeValid
+    expanded_index_[a] = s->index = vertices_.findOrInsert(s->state);
+    ++s;
   }
 }
 

@@ -138,6 +138,7 @@ class LatticeProblem : public SearchProblem {
   std::vector<int> expanded_config_;
   std::array<StateKey, 32> expanded_successor_{};
   std::array<std::uint32_t, 32> expanded_index_{};  ///< their records, if indexesStates()
+  bool prefetch_;  ///< whether successors() prefetches their records' index entries
   std::vector<double> q_;
   KeyTable<Vertex> vertices_;
   std::optional<PrefixDistance> prefix_;

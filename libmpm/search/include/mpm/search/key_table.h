@@ -13,20 +13,21 @@
 //
 // Dense mode: when every key is known to lie below a bound (a lattice of up to four joints
 // at 256 units has 2^16 .. 2^35 keys), the slots become one 4-byte record index per possible
-// key, looked up directly: no hash, no probe, no growth. That array is paged: 16-KiB pages
-// of it are made (zeroed) when a key in them first occurs, so a search pays for the part of
-// the key space it reaches, and a lattice whose packed keys leave values unused (a limited
-// joint with 257 values takes 9 bits) never pays for those at all. The pages are carved
-// from 2-MiB chunks (ChunkedVector) in order of first use, not calloc'd one by one, so that
-// a 4-link search's million pages are not freed one by one after its time limit. Up to
-// 2^28 keys the page pointers are one flat array (512 KiB at most). Above, pages hold 256 keys (1
-// KiB: a 4-link lattice's first joint), so that a small search does not zero 16 KiB for each of its
-// scattered states, and their pointers come in directories of 512 (4 KiB), made on first use too,
-// under one calloc'd array of directory pointers (2 MiB for 2^35 keys, paged in by the kernel only
-// where touched). (One layout for all: the directory's extra load cost 2-link searches 4 %.)
-// bytes() counts what is allocated. On a 4-link search (2^35 keys) this halved the time of 4 M
-// expansions against hashing: successors share pages with their parent, and no probe chases a slot
-// and then a record.
+// key, looked up directly: no hash, no probe, no growth. That array is paged: pages of it
+// are made (zeroed) when a key in them first occurs, so a search pays for the part of the
+// key space it reaches, and a lattice whose packed keys leave values unused (a limited
+// joint with 257 values takes 9 bits) never pays for those at all. Up to 2^28 keys the
+// pages hold 4096 keys (16 KiB, calloc'd) under one flat array of pointers (512 KiB at
+// most). Above, pages hold 256 keys (1 KiB: a 4-link lattice's block of 4 x 4 x 4 x 4
+// configurations, see Lattice), so that a small search does not zero 16 KiB for each of its
+// scattered states; they are carved from 2-MiB chunks (ChunkedVector) in order of first
+// use, so that a large search's million pages are not freed one by one after its time limit
+// (0.1 s), and their pointers come in directories of 512 (4 KiB), made on first use too,
+// under one calloc'd array of directory pointers (2 MiB for 2^35 keys, paged in by the
+// kernel only where touched). (One layout for all cost 2-link searches: the directory's
+// extra load 4 %, pages from chunks 8 %.) bytes() counts what is allocated. On a 4-link
+// search this halved the time of 4 M expansions against hashing: successors share pages
+// with their parent, and no probe chases a slot and then a record.
 
 #include <algorithm>
 #include <cassert>
@@ -97,8 +98,16 @@ class KeyTable {
     if (dense()) {
       assert(key < dense_bound_);
       const std::uint64_t page_no = key >> page_shift_;
-      Page& page = flat_.empty() ? pageOf(page_no) : flat_[page_no];
-      if (!page) page = newPage();
+      std::uint32_t* page;
+      if (!flat_.empty()) {
+        FlatPage& flat = flat_[page_no];
+        if (!flat) newFlatPage(flat);
+        page = flat.get();
+      } else {
+        Page& in_directory = pageOf(page_no);
+        if (!in_directory) in_directory = newDirectoryPage();
+        page = in_directory;
+      }
       // The index + 1; 0 for no record.
       std::uint32_t& entry = page[key & (pageKeys() - 1)];
       inserted = entry == 0;
@@ -145,13 +154,13 @@ class KeyTable {
   void prefetch(StateKey key) const {
     if (dense()) {
       const std::uint64_t page_no = key >> page_shift_;
-      const Page* page = nullptr;
+      const std::uint32_t* page = nullptr;
       if (!flat_.empty()) {
-        page = &flat_[page_no];
+        page = flat_[page_no].get();
       } else if (const Directory directory = directories_.get()[page_no / kDirectoryPages]) {
-        page = &directory[page_no % kDirectoryPages];
+        page = directory[page_no % kDirectoryPages];
       }
-      if (page && *page) __builtin_prefetch(*page + (key & (pageKeys() - 1)));
+      if (page) __builtin_prefetch(page + (key & (pageKeys() - 1)));
       return;
     }
     __builtin_prefetch(&slots_[static_cast<std::size_t>(mix(key)) & mask_]);
@@ -167,7 +176,8 @@ class KeyTable {
   /// index by the pages allocated and their pointers.
   std::size_t bytes() const {
     if (dense()) {
-      return records_.bytes() + page_blocks_.bytes() + flat_.capacity() * sizeof(Page) +
+      return records_.bytes() + flat_pages_ * kPageKeys * sizeof(std::uint32_t) +
+             page_blocks_.bytes() + flat_.capacity() * sizeof(FlatPage) +
              directories_used_ * kDirectoryPages * sizeof(Page) +
              directories_.get_deleter().count * sizeof(Directory);
     }
@@ -179,8 +189,8 @@ class KeyTable {
   std::size_t growthBytes(std::size_t extra) const {
     std::size_t add = records_.growthBytes(extra);
     if (dense()) {
-      const std::size_t directory = flat_.empty() ? kDirectoryPages * sizeof(Page) : 0;
-      return add + page_blocks_.growthBytes(extra * blocksPerPage()) + extra * directory;
+      if (!flat_.empty()) return add + extra * kPageKeys * sizeof(std::uint32_t);
+      return add + page_blocks_.growthBytes(extra) + extra * kDirectoryPages * sizeof(Page);
     }
     if (2 * (records_.size() + extra) > slots_.size()) add += 2 * slots_.size() * sizeof(Slot);
     return add;
@@ -227,15 +237,16 @@ class KeyTable {
   ChunkedVector<Record> records_;
   std::vector<Slot, LargePageAllocator<Slot>> slots_;
   std::size_t mask_ = 0;
-  using Page = std::uint32_t*;  // pageKeys() entries in page_blocks_, or null
+  struct Free {
+    void operator()(std::uint32_t* p) const { std::free(p); }
+  };
+  using FlatPage = std::unique_ptr<std::uint32_t, Free>;  // kPageKeys entries, or null
+  using Page = std::uint32_t*;  // kDirectoryPageKeys entries in page_blocks_, or null
   using Directory = Page*;      // kDirectoryPages pages, or null
-  /// A page's storage, or a sixteenth of one in the flat array.
+  /// A directory page's storage.
   struct PageBlock {
     std::uint32_t entries[kDirectoryPageKeys];
   };
-  static_assert(kPageKeys % kDirectoryPageKeys == 0 &&
-                    ChunkedVector<PageBlock>::kChunk % (kPageKeys / kDirectoryPageKeys) == 0,
-                "a flat page's blocks never straddle two chunks");
   struct FreeDirectories {
     std::size_t count = 0;
     void operator()(Directory* p) const {
@@ -256,22 +267,27 @@ class KeyTable {
   /// Keys per page of the dense index: kPageKeys in the flat array, kDirectoryPageKeys in
   /// directories.
   std::uint64_t pageKeys() const { return std::uint64_t{1} << page_shift_; }
-  std::size_t blocksPerPage() const { return pageKeys() / kDirectoryPageKeys; }
 
-  /// A zeroed page: its blocks are consecutive in one chunk, since every page of a table
-  /// takes the same number of blocks, a divisor of a chunk's.
-  Page newPage() {
-    const std::size_t first = page_blocks_.size();
-    for (std::size_t i = 0; i < blocksPerPage(); ++i) page_blocks_.push_back(PageBlock{});
-    return page_blocks_[first].entries;
+  /// A zeroed page of the flat array (up to 2^28 keys: at most 65536 of them, so freeing
+  /// them one by one is quick, and calloc reuses a freed page of the last search in place).
+  void newFlatPage(FlatPage& page) {
+    page.reset(static_cast<std::uint32_t*>(std::calloc(kPageKeys, sizeof(std::uint32_t))));
+    if (!page) throw std::bad_alloc();
+    ++flat_pages_;
+  }
+  /// A zeroed page of a directory, from the chunks.
+  Page newDirectoryPage() {
+    page_blocks_.push_back(PageBlock{});
+    return page_blocks_[page_blocks_.size() - 1].entries;
   }
 
-  std::vector<Page> flat_;  // dense mode up to kMaxFlatKeys: null until used
+  std::vector<FlatPage> flat_;  // dense mode up to kMaxFlatKeys: null until used
+  std::size_t flat_pages_ = 0;
   std::unique_ptr<Directory, FreeDirectories> directories_;  // above: null until used
   int page_shift_ = 12;                                      // kPageKeys
   static_assert(kPageKeys == 1u << 12 && kDirectoryPageKeys == 1u << 8, "page_shift_'s values");
   std::size_t directories_used_ = 0;
-  ChunkedVector<PageBlock> page_blocks_;  // the pages' storage, in order of first use
+  ChunkedVector<PageBlock> page_blocks_;  // the directories' pages, in order of first use
   std::uint64_t dense_bound_ = 0;
 };
 
