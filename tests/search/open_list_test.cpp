@@ -17,7 +17,7 @@ namespace mpm::detail {
 namespace {
 
 OpenEntry entry(double f, double g, std::uint64_t seq) {
-  return OpenEntry{f, g, seq, static_cast<std::uint32_t>(seq), kNoNode};
+  return OpenEntry{f, g, seq, static_cast<std::uint32_t>(seq), static_cast<std::uint32_t>(3 * seq)};
 }
 
 TEST(OpenList, TieBreakingOrder) {
@@ -47,18 +47,19 @@ void expectSortedOrder(unsigned seed, int steps, Draw draw) {
           e);
     } else {
       ASSERT_FALSE(open.empty());
-      EXPECT_EQ(open.top().seq, reference.back().seq);
+      // By state (unique here: the push counter): an entry from the buckets has no seq.
+      EXPECT_EQ(open.top().state, reference.back().state);
       const OpenEntry popped = open.pop();
-      ASSERT_EQ(popped.seq, reference.back().seq);
+      ASSERT_EQ(popped.state, reference.back().state);
       EXPECT_EQ(popped.f, reference.back().f);
       EXPECT_EQ(popped.g, reference.back().g);
-      EXPECT_EQ(popped.state, reference.back().state);
+      EXPECT_EQ(popped.parent, reference.back().parent);
       reference.pop_back();
     }
     ASSERT_EQ(open.size(), reference.size());
   }
   while (!open.empty()) {
-    ASSERT_EQ(open.pop().seq, reference.back().seq);
+    ASSERT_EQ(open.pop().state, reference.back().state);
     reference.pop_back();
   }
   EXPECT_TRUE(reference.empty());

@@ -1,7 +1,10 @@
 #pragma once
 // Open-list entries whose f and g are small whole numbers, in one LIFO stack per (f, g):
 // pushes and pops in O(1), in exactly the order of popsBefore (smaller f, then larger g,
-// then the later push).
+// then the later push). The stack order is the push order, so an entry's push counter
+// need not be stored: 16 bytes an entry (an open list of 20 M entries, as a 4-link search
+// holds, takes 320 MB), and a power of two, so that finding an item in its chunk is a shift
+// (24-byte items made the 2-link hard set 4 % slower).
 //
 // Why: on a lattice with unit costs and a heuristic in whole moves (the source paper's
 // setting, and mpm's default), every f and g is a whole number, and the binary heap's
@@ -41,7 +44,6 @@ class BucketQueue {
   struct Front {
     std::uint32_t f;
     std::uint32_t g;
-    std::uint64_t seq;
     std::uint32_t state;
     std::uint32_t parent;
   };
@@ -74,7 +76,8 @@ class BucketQueue {
   }
 
   /// Precondition: fits(f, g).
-  void push(double f, double g, std::uint64_t seq, std::uint32_t state, std::uint32_t parent) {
+  /// Of two entries with the same f and g, the one pushed later pops first.
+  void push(double f, double g, std::uint32_t state, std::uint32_t parent) {
     const auto fi = static_cast<std::uint32_t>(f);
     const auto gi = static_cast<std::uint32_t>(g);
     const std::uint32_t run = gi / 64;
@@ -94,7 +97,7 @@ class BucketQueue {
     Block& block = *blocks_[directory.runs[run]];
     const std::uint32_t item = takeItem();
     std::uint32_t& head = block.heads[gi % 64];
-    items_[item] = Item{seq, state, parent, head};
+    items_[item] = Item{state, parent, head, 0};
     head = item;
     block.nonempty |= g_bit;
     bucket.top_g = std::max(bucket.top_g, gi);
@@ -107,7 +110,7 @@ class BucketQueue {
     const Bucket& bucket = buckets_[min_f_];
     const Block& block = *blocks_[directories_[bucket.directory].runs[bucket.top_g / 64]];
     const Item& item = items_[block.heads[bucket.top_g % 64]];
-    return Front{min_f_, bucket.top_g, item.seq, item.state, item.parent};
+    return Front{min_f_, bucket.top_g, item.state, item.parent};
   }
 
   /// Removes and returns the entry that pops first. Precondition: !empty().
@@ -120,7 +123,7 @@ class BucketQueue {
     std::uint32_t& head = block.heads[g % 64];
     const std::uint32_t index = head;
     const Item item = items_[index];
-    const Front front{min_f_, g, item.seq, item.state, item.parent};
+    const Front front{min_f_, g, item.state, item.parent};
     giveItem(index);
     head = item.next;
     --size_;
@@ -150,11 +153,12 @@ class BucketQueue {
   static_assert(kRuns <= 64, "a directory's runs are one 64-bit mask");
 
   struct Item {
-    std::uint64_t seq;
     std::uint32_t state;
     std::uint32_t parent;
     std::uint32_t next;  ///< the item below in its stack, or the next free one
+    std::uint32_t unused;
   };
+  static_assert(sizeof(Item) == 16, "a power of two: ChunkedVector indexes by a shift");
   struct Block {
     Block() { std::fill(std::begin(heads), std::end(heads), kNone); }
     std::uint32_t heads[64];

@@ -106,8 +106,11 @@ class OpenList {
   }
 
  private:
+  /// A bucket entry as an OpenEntry. Its seq is not kept (0 here), and never needed: no
+  /// heap entry has the same whole f and g in the buckets' range, and an entry pushed now,
+  /// the only other comparison, is later than every one waiting (seq > 0).
   static OpenEntry fromBuckets(const BucketQueue::Front& e) {
-    return OpenEntry{static_cast<double>(e.f), static_cast<double>(e.g), e.seq, e.state, e.parent};
+    return OpenEntry{static_cast<double>(e.f), static_cast<double>(e.g), 0, e.state, e.parent};
   }
   bool backEmpty() const { return heap_.size() == 1 && buckets_.empty(); }
   /// Whether the buckets hold the first entry behind the front slot. Precondition: !backEmpty().
@@ -120,7 +123,10 @@ class OpenList {
 
   void pushBack(const OpenEntry& entry) {
     if (BucketQueue::fits(entry.f, entry.g)) {
-      buckets_.push(entry.f, entry.g, entry.seq, entry.state, entry.parent);
+      // Entries of one f and g reach the buckets in the order of their seq: the front
+      // entry goes back only for a later one, and any later one of its f and g would have
+      // taken its place.
+      buckets_.push(entry.f, entry.g, entry.state, entry.parent);
     } else {
       pushHeap(entry);
     }
