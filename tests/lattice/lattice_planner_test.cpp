@@ -7,6 +7,7 @@
 #include <set>
 
 #include "brute_force.h"
+#include "same_search.h"
 #include "toy_arm.h"
 
 namespace mpm {
@@ -151,12 +152,7 @@ TEST(LatticeProblem, SearchesAlikeByIndexAndByKey) {
             SCOPED_TRACE("trial " + std::to_string(trial) + " checks " + std::to_string(checks) +
                          (smooth ? " smooth" : " unit") + " w " + std::to_string(weight) +
                          (lazy ? " lazy" : " eager"));
-            EXPECT_EQ(a.status, b.status);
-            EXPECT_EQ(a.path, b.path);
-            EXPECT_EQ(a.cost, b.cost);
-            EXPECT_EQ(a.stats.expansions, b.stats.expansions);
-            EXPECT_EQ(a.stats.generated, b.stats.generated);
-            EXPECT_EQ(a.stats.edge_evaluations, b.stats.edge_evaluations);
+            test::expectSameSearch(a, b);
             solved += a.status == SearchStatus::kSolved;
           }
         }

@@ -5,6 +5,7 @@ add_executable(search_tests
   state_table_test.cpp)
 # The open list and the state table are private to mpm::search; their tests reach into its
 # source folder rather than making the headers public.
-target_include_directories(search_tests PRIVATE $<TARGET_PROPERTY:mpm_search,SOURCE_DIR>/src)
+target_include_directories(search_tests PRIVATE $<TARGET_PROPERTY:mpm_search,SOURCE_DIR>/src
+                                                ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(search_tests PRIVATE mpm::search GTest::gtest_main mpm_warnings)
 gtest_discover_tests(search_tests)

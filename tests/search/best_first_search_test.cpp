@@ -22,6 +22,8 @@
 #include <utility>
 #include <vector>
 
+#include "same_search.h"
+
 namespace mpm {
 namespace {
 
@@ -558,12 +560,7 @@ TEST(BestFirstSearchRandom, Deterministic) {
     for (bool lazy : {false, true}) {
       const SearchResult a = search(*instance.problem, instance.start, 1.5, lazy);
       const SearchResult b = search(*instance.problem, instance.start, 1.5, lazy);
-      EXPECT_EQ(a.status, b.status);
-      EXPECT_EQ(a.path, b.path);
-      EXPECT_EQ(a.cost, b.cost);
-      EXPECT_EQ(a.stats.expansions, b.stats.expansions);
-      EXPECT_EQ(a.stats.generated, b.stats.generated);
-      EXPECT_EQ(a.stats.edge_evaluations, b.stats.edge_evaluations);
+      test::expectSameSearch(a, b);
       EXPECT_EQ(a.stats.max_open, b.stats.max_open);
       EXPECT_EQ(a.stats.memory_bytes, b.stats.memory_bytes);
     }
