@@ -1064,9 +1064,10 @@ bool PlanarArmChecker::anchorCertifies(const double* q, double horizon) const {
   // A joint turned by theta moves no point of a geom farther than reach x theta, so each
   // pair's distance at q is at least its distance at the anchor less the sum over joints of
   // reach x |q - anchor|; the pair then lets every joint turn past the horizon if that is
-  // at least horizon x max_reach. A lattice search expands neighbours one after another,
-  // so most of its queries are a step or two from the last computed one, and away from the
-  // obstacles this answers them for a loop over the pairs instead of their distances.
+  // at least horizon x max_reach. A lattice search often expands neighbours one after
+  // another, so many of its queries are a step or two from the last computed one (half of
+  // a 4-link A* search's were answered so, a twentieth of a WA* w = 5 search's), and away
+  // from the obstacles this answers them for a loop over the pairs instead of distances.
   const Pose& pose = *pose_;
   if (pose.anchor_q.empty() || !(pose.anchor_horizon == horizon)) return false;
   const std::size_t n = dof();
