@@ -1044,5 +1044,68 @@ TEST(PollEvery, IntervalOneAsksEveryPollAndEmptyNeverStops) {
   EXPECT_THROW(pollEvery(0, [] { return true; }), std::invalid_argument);
 }
 
+// ---------------------------------------------------------------------------------------
+// Resumable: a search run in slices is the search run at once
+
+TEST(ResumableSearch, SlicesMakeTheSameSearchAsOneRun) {
+  int sliced = 0;
+  for (int i = 0; i < 60; ++i) {
+    Instance instance = makeInstance(i);
+    SCOPED_TRACE(instance.description);
+    for (bool lazy : {false, true}) {
+      for (double weight : {1.0, 2.5}) {
+        SearchOptions options;
+        options.lazy = lazy;
+        options.weight = weight;
+        const SearchResult whole = bestFirstSearch(*instance.problem, instance.start, options);
+        for (std::uint64_t slice : {1u, 3u, 17u}) {
+          ResumableSearch search(*instance.problem, instance.start, options);
+          EXPECT_EQ(search.bytes(), 0u) << "nothing held before the first run";
+          SearchResult part;
+          double f = 0.0;
+          std::uint64_t runs = 0, limit = 0;
+          do {
+            limit += slice;
+            part = search.run(limit, std::numeric_limits<std::uint64_t>::max());
+            ++runs;
+            EXPECT_LE(part.stats.expansions, limit);
+            // With w = 1 and a consistent heuristic the closed f never decreases.
+            if (weight == 1.0) {
+              EXPECT_GE(search.lastF(), f - 1e-9);
+            }
+            f = search.lastF();
+            ASSERT_LT(runs, 100000u);
+          } while (part.status == SearchStatus::kExpansionLimit);
+          sliced += runs > 1;
+          test::expectSameSearch(part, whole);
+          EXPECT_EQ(part.stats.max_open, whole.stats.max_open);
+          EXPECT_EQ(part.stats.max_closed, whole.stats.max_closed);
+          // An ended search stays ended.
+          test::expectSameSearch(search.run(limit + slice, 0), whole);
+        }
+      }
+    }
+  }
+  EXPECT_GT(sliced, 100) << "the instances were too small to be sliced: a useless test";
+}
+
+TEST(ResumableSearch, StopsAtTheLimitsItIsGivenAndGoesOn) {
+  GridProblem grid = bigOpenGrid();
+  SearchOptions options;
+  options.weight = 1.0;
+  const SearchResult whole = bestFirstSearch(grid, grid.start(), options);
+  ResumableSearch search(grid, grid.start(), options);
+  // Too little memory for the next expansion: stopped, nothing lost.
+  SearchResult r = search.run(std::numeric_limits<std::uint64_t>::max(), 1);
+  EXPECT_EQ(r.status, SearchStatus::kMemoryLimit);
+  EXPECT_GT(search.bytes(), 0u);
+  r = search.run(100, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(r.status, SearchStatus::kExpansionLimit);
+  EXPECT_EQ(r.stats.expansions, 100u);
+  r = search.run(std::numeric_limits<std::uint64_t>::max(),
+                 std::numeric_limits<std::uint64_t>::max());
+  test::expectSameSearch(r, whole);
+}
+
 }  // namespace
 }  // namespace mpm

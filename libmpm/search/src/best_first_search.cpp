@@ -64,9 +64,11 @@ std::function<bool()> pollDeadline(const SearchOptions& options) {
   return pollEvery(kStopPollInterval, [d = *options.deadline] { return Clock::now() >= d; });
 }
 
-/// One run of the search; the object only exists to keep the hot loop's state in members
+}  // namespace
+
+/// The search's state between calls of ResumableSearch::run, and the hot loop's in members
 /// instead of a dozen parameters.
-class Search {
+class ResumableSearch::Search {
   /// The containers whose growth is predicted apart (see calibrate()).
   enum Part { kStates, kOpen, kProblem, kParts };
   using Parts = std::array<std::uint64_t, kParts>;
@@ -80,19 +82,27 @@ class Search {
   static constexpr std::array<double, kParts> kLeastSecondsPerBoundByte = {3e-9, 1.5e-9, 3e-9};
 
  public:
-  Search(SearchProblem& problem, const SearchOptions& options)
+  Search(SearchProblem& problem, StateKey start, const SearchOptions& options)
       : problem_(problem),
         options_(options),
-        table_(kInitialStates, problem.keyBound(), problem.indexesStates()) {
+        table_(kInitialStates, problem.keyBound(), problem.indexesStates()),
+        start_(start) {
     open_.reserve(kInitialStates);
     successors_.reserve(64);
     successor_nodes_.reserve(64);
   }
 
-  SearchResult run(StateKey start) {
+  SearchResult run(std::uint64_t max_expansions, std::uint64_t max_memory_bytes) {
     const Clock::time_point begin = Clock::now();
+    options_.max_expansions = max_expansions;
+    options_.max_memory_bytes = max_memory_bytes;
+    // A search that has ended stays ended: its open list may be empty, or its goal closed.
+    if (!ended_) {
+      status_ = loop();
+      ended_ = status_ == SearchStatus::kSolved || status_ == SearchStatus::kNoPath;
+    }
     SearchResult result;
-    result.status = loop(start);
+    result.status = status_;
     if (result.status == SearchStatus::kSolved) {
       for (std::uint32_t n = goal_; n != kNoNode; n = table_[n].parent) {
         result.path.push_back(table_[n].key);
@@ -101,8 +111,8 @@ class Search {
       result.cost = table_[goal_].g;
     }
     stats_.max_closed = closed_;
-    stats_.memory_bytes = std::max<std::uint64_t>(stats_.memory_bytes, bytes());
-    stats_.time_total_ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+    stats_.memory_bytes = std::max<std::uint64_t>(stats_.memory_bytes, bytesHeld());
+    stats_.time_total_ms += std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
     const double timed_ms = std::chrono::duration<double, std::milli>(edge_check_time_).count();
     const double scale = timed_edges_ == 0 ? 0.0
                                            : static_cast<double>(stats_.edge_evaluations) /
@@ -112,22 +122,32 @@ class Search {
     return result;
   }
 
+  double lastF() const { return last_f_; }
+  std::uint64_t bytes() const { return started_ ? bytesHeld() : 0; }
+
  private:
-  SearchStatus loop(StateKey start) {
-    const std::uint32_t s =
-        table_.findOrInsert(start, table_.byIndex() ? problem_.stateIndex(start) : kNoStateIndex);
-    table_[s].g = 0.0;
-    push(OpenEntry{options_.weight * problem_.heuristic(start), 0.0, 0, s, kNoNode});
-    stats_.max_open = 1;  // later sizes are sampled after each expansion, the only growth
+  SearchStatus loop() {
+    if (!started_) {
+      started_ = true;
+      const std::uint32_t s = table_.findOrInsert(
+          start_, table_.byIndex() ? problem_.stateIndex(start_) : kNoStateIndex);
+      table_[s].g = 0.0;
+      push(OpenEntry{options_.weight * problem_.heuristic(start_), 0.0, 0, s, kNoNode});
+      stats_.max_open = 1;  // later sizes are sampled after each expansion, the only growth
+    }
 
     while (true) {
-      std::uint32_t state = kNoNode;
-      if (!closeNext(state)) return SearchStatus::kNoPath;
-      // The goal test comes before the limits: a goal reached with exactly the allowed
-      // expansions (or memory) is a solution, and a start that is a goal needs none.
-      if (problem_.isGoal(table_[state].key)) {
-        goal_ = state;
-        return SearchStatus::kSolved;
+      // A state closed by the last call, which stopped before expanding it, comes first.
+      std::uint32_t state = pending_;
+      if (state == kNoNode) {
+        if (!closeNext(state)) return SearchStatus::kNoPath;
+        // The goal test comes before the limits: a goal reached with exactly the allowed
+        // expansions (or memory) is a solution, and a start that is a goal needs none.
+        if (problem_.isGoal(table_[state].key)) {
+          goal_ = state;
+          return SearchStatus::kSolved;
+        }
+        pending_ = state;
       }
       // Cheap deterministic checks first, the user's callback (typically a clock) last.
       if (stats_.expansions >= options_.max_expansions) return SearchStatus::kExpansionLimit;
@@ -138,7 +158,7 @@ class Search {
       const std::uint64_t growth =
           growth_parts[kStates] + growth_parts[kOpen] + growth_parts[kProblem];
       if (limited) {
-        const std::uint64_t held = bytes();
+        const std::uint64_t held = bytesHeld();
         stats_.memory_bytes = std::max(stats_.memory_bytes, held);
         // Also stop if the expansion could grow a container past the limit: the limit then
         // bounds what the search ever holds, not only what it held at the last check.
@@ -150,6 +170,7 @@ class Search {
       if (pastDeadline()) return SearchStatus::kTimeout;
       if (growth < kTimedGrowthBytes || !options_.deadline) {
         if (!expand(state)) return SearchStatus::kMemoryLimit;
+        pending_ = kNoNode;
         continue;
       }
       // This expansion may reallocate a large container, which no poll can interrupt. Each
@@ -167,6 +188,7 @@ class Search {
       }
       const Parts held_parts = partBytes();
       if (!expand(state)) return SearchStatus::kMemoryLimit;
+      pending_ = kNoNode;
       calibrate(held_parts, Clock::now() - before);
     }
   }
@@ -219,6 +241,7 @@ class Search {
       // the larger-g rule then pops the older one first; the node's values are still right.
       node.mark = kClosedMark;
       ++closed_;
+      last_f_ = entry.f;
       state = entry.state;
       return true;
     }
@@ -332,7 +355,7 @@ class Search {
 
   /// The search's containers plus whatever the problem holds for it (its caches), so that a
   /// memory limit bounds the whole planning query.
-  std::uint64_t bytes() const {
+  std::uint64_t bytesHeld() const {
     const Parts parts = partBytes();
     return parts[kStates] + parts[kOpen] + parts[kProblem] +
            successors_.capacity() * sizeof(Successor) +
@@ -340,8 +363,14 @@ class Search {
   }
 
   SearchProblem& problem_;
-  const SearchOptions& options_;
+  SearchOptions options_;  // max_expansions and max_memory_bytes: the current call's
   StateTable table_;
+  StateKey start_;
+  bool started_ = false;
+  bool ended_ = false;  ///< solved or exhausted
+  SearchStatus status_ = SearchStatus::kNoPath;
+  std::uint32_t pending_ = kNoNode;  ///< closed, not yet expanded when the last call stopped
+  double last_f_ = 0.0;
   OpenList open_;
   std::vector<Successor> successors_;  // reused by every expansion
   std::vector<std::uint32_t> successor_nodes_;
@@ -353,8 +382,6 @@ class Search {
   std::uint64_t timed_edges_ = 0;
   SearchStats stats_;
 };
-
-}  // namespace
 
 std::function<bool()> pollEvery(unsigned interval, std::function<bool()> stop) {
   if (interval == 0) throw std::invalid_argument("pollEvery: the interval must be >= 1");
@@ -375,9 +402,25 @@ std::function<bool()> stopOrDeadline(const SearchOptions& options) {
   return [stop = options.stop, past]() mutable { return (stop && stop()) || (past && past()); };
 }
 
-SearchResult bestFirstSearch(SearchProblem& problem, StateKey start, const SearchOptions& options) {
+ResumableSearch::ResumableSearch(SearchProblem& problem, StateKey start,
+                                 const SearchOptions& options) {
   validateOptions(options);
-  return Search(problem, options).run(start);
+  search_ = std::make_unique<Search>(problem, start, options);
+}
+
+ResumableSearch::~ResumableSearch() = default;
+
+SearchResult ResumableSearch::run(std::uint64_t max_expansions, std::uint64_t max_memory_bytes) {
+  return search_->run(max_expansions, max_memory_bytes);
+}
+
+double ResumableSearch::lastF() const { return search_->lastF(); }
+
+std::uint64_t ResumableSearch::bytes() const { return search_->bytes(); }
+
+SearchResult bestFirstSearch(SearchProblem& problem, StateKey start, const SearchOptions& options) {
+  return ResumableSearch(problem, start, options)
+      .run(options.max_expansions, options.max_memory_bytes);
 }
 
 }  // namespace mpm

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "mpm/search/search_problem.h"
@@ -65,6 +66,37 @@ std::function<bool()> stopOrDeadline(const SearchOptions& options);
 std::function<bool()> pollEvery(unsigned interval, std::function<bool()> stop);
 /// The interval mpm's planners poll their clocks at: 16 expansions are 15-200 us.
 inline constexpr unsigned kStopPollInterval = 16;
+
+/// A best-first search that can stop and go on: each run() continues where the last one
+/// stopped, as if the search had never stopped. Why: the lattice planner searches from both
+/// ends at once on one core, in turns, and gives the next turn to the direction nearer its
+/// end (lattice_planner.h). Both runs below and bestFirstSearch make the same expansions in
+/// the same order. The problem must outlive the object and not change between runs.
+class ResumableSearch {
+ public:
+  /// Throws std::invalid_argument for options out of range (as bestFirstSearch).
+  /// options.max_expansions and max_memory_bytes are ignored: run() takes them.
+  ResumableSearch(SearchProblem& problem, StateKey start, const SearchOptions& options);
+  ~ResumableSearch();
+  ResumableSearch(const ResumableSearch&) = delete;
+  ResumableSearch& operator=(const ResumableSearch&) = delete;
+
+  /// Searches on until the search ends (solved, or no path), has made `max_expansions`
+  /// expansions in all its runs, would hold more than `max_memory_bytes`, or is stopped by
+  /// the options' stop callback or deadline. Statistics count all runs; after kSolved or
+  /// kNoPath, further runs return the same result.
+  SearchResult run(std::uint64_t max_expansions, std::uint64_t max_memory_bytes);
+
+  /// The f value of the state closed last (0 before the first): with w = 1 and a consistent
+  /// heuristic, a lower bound on the cost of every path not yet found, never decreasing.
+  double lastF() const;
+  /// Bytes the search and its problem hold now (0 before the first run).
+  std::uint64_t bytes() const;
+
+ private:
+  class Search;
+  std::unique_ptr<Search> search_;
+};
 
 /// Runs the search from `start`. Throws std::invalid_argument for options out of range
 /// (w < 1, NaN or infinite). The start is assumed valid (the domain checks it); if it is a goal the
