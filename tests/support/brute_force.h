@@ -72,13 +72,21 @@ inline bool configFree(ArmChecker& checker, const BruteForceWorld& w, const std:
   return !checker.isColliding(q.data());
 }
 
+/// The move's end at its own lattice angles, and the samples between stepped up from the
+/// move's lower end (the lattice's definition, the same points both ways). The end's
+/// value must exist (stepJoint).
 inline bool moveFree(ArmChecker& checker, const BruteForceWorld& w, const std::vector<int>& c,
                      int joint, int sign) {
   const double delta = 2.0 * M_PI / w.units;
+  std::vector<int> end = c;
+  end[joint] = *stepJoint(w, joint, c[joint], sign);
+  const std::vector<int>& low = sign > 0 ? c : end;
+  const int n = w.checks_per_step;
   std::vector<double> q(c.size());
-  for (int t = 1; t <= w.checks_per_step; ++t) {
-    for (std::size_t i = 0; i < c.size(); ++i) q[i] = c[i] * delta;
-    q[joint] += sign * delta * t / w.checks_per_step;
+  for (int t = 1; t <= n; ++t) {
+    const std::vector<int>& at = t == n ? end : low;
+    for (std::size_t i = 0; i < c.size(); ++i) q[i] = at[i] * delta;
+    if (t < n) q[joint] += delta * (sign > 0 ? t : n - t) / n;
     if (checker.isColliding(q.data())) return false;
   }
   return true;

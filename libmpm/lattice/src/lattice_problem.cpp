@@ -135,16 +135,22 @@ bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action,
       free = isFree(end, scratch2_.data());
       // Then the samples between, coarse to fine (t with the largest power of two first):
       // a collision is usually found sooner than from one end, and the answer is the same.
-      for (std::size_t i = 0; i < dof; ++i) q_[i] = lattice_.toRadians(i, config[i]);
+      // Stepped up from the move's lower end (the start of its upward way), never
+      // interpolated between the two ends' values: a wrapping joint moves the short way
+      // round, and the move and its reverse sample the very same angles, bit for bit, so
+      // that recording the answer for both (below) is exact, and so is a path found by a
+      // search from the goal (isReversible).
+      const bool up = step > 0.0;
+      const int* low = up ? config : scratch2_.data();
+      for (std::size_t i = 0; i < dof; ++i) q_[i] = lattice_.toRadians(i, low[i]);
       const double base = q_[joint];
       int top = 1;
       while (top * 2 < c) top *= 2;
       for (int stride = top; stride >= 1 && free; stride /= 2) {
         for (int t = stride; t < c && free; t += 2 * stride) {
+          const int from_low = up ? t : c - t;  // the sample's place from the lower end
           if (delta * static_cast<double>(t) / c < certified) continue;
-          // Stepping from the start's angle, never interpolating between the two ends'
-          // values, makes a wrapping joint move the short way round.
-          q_[joint] = base + step * static_cast<double>(t) / c;
+          q_[joint] = base + delta * static_cast<double>(from_low) / c;
           free = checkConfiguration(q_.data());
         }
       }
