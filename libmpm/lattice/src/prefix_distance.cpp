@@ -4,6 +4,9 @@
 #include <string>
 
 namespace mpm {
+namespace {
+__extension__ using Uint128 = unsigned __int128;  // GCC's and Clang's, for the multiply below
+}  // namespace
 
 PrefixDistance::PrefixDistance(const Lattice& lattice, ArmChecker& checker,
                                const LatticeConfig& goal, std::size_t joints)
@@ -20,6 +23,7 @@ PrefixDistance::PrefixDistance(const Lattice& lattice, ArmChecker& checker,
     stride_.push_back(static_cast<std::uint32_t>(cells));
     size_.push_back(static_cast<std::uint32_t>(lattice.maxIndex(i) - lattice.minIndex(i) + 1));
     wraps_.push_back(lattice.joint(i).wraps);
+    inverse_.push_back(size_.back() > 1 ? ~std::uint64_t{0} / size_.back() + 1 : 0);
     cells *= size_.back();
     if (cells > (std::size_t{1} << 31)) {
       throw std::invalid_argument("a prefix lattice of more than 2^31 cells");
@@ -62,8 +66,14 @@ void PrefixDistance::discover(std::uint32_t cell, int distance) {
 
 void PrefixDistance::loadCell(std::uint32_t cell) {
   for (std::size_t i = 0; i < joints_; ++i) {
-    digit_[i] = cell % size_[i];
-    cell /= size_[i];
+    // Exact for every 32-bit cell (Lemire, Kaser, Kurz, "Faster remainder by direct
+    // computation", 2019); a joint with one value has no such inverse.
+    const auto quotient =
+        size_[i] == 1
+            ? cell
+            : static_cast<std::uint32_t>((static_cast<Uint128>(inverse_[i]) * cell) >> 64);
+    digit_[i] = cell - quotient * size_[i];
+    cell = quotient;
     q_[i] = lattice_.toRadians(i, static_cast<int>(digit_[i]) + lattice_.minIndex(i));
   }
 }

@@ -1004,8 +1004,11 @@ bool PlanarArmChecker::isColliding(const double* q) {
 
 bool PlanarArmChecker::isPrefixColliding(const double* q, std::size_t joints) {
   ++collision_checks_;
-  prefix_q_.assign(dof(), 0.0);
-  std::copy(q, q + std::min(joints, dof()), prefix_q_.begin());
+  // Element by element: assign() and copy() of four doubles were library calls, 10 % of a
+  // prefix breadth-first search's time (perf), which makes millions of these queries.
+  const std::size_t n = dof();
+  prefix_q_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) prefix_q_[i] = i < joints ? q[i] : 0.0;
   const std::uint32_t later = joints >= 32 ? 0u : ~((std::uint32_t{1} << joints) - 1);
   const Verdict v = classifyAt(prefix_q_.data(), later);
   if (v != Verdict::kUncertain) return v == Verdict::kColliding;

@@ -24,6 +24,7 @@
 
 #include "mpm/lattice/arm_checker.h"
 #include "mpm/lattice/lattice.h"
+#include "mpm/search/chunked_vector.h"
 
 namespace mpm {
 
@@ -45,9 +46,7 @@ class PrefixDistance {
   std::size_t cells() const { return dist_.size(); }
   /// Cells whose prefix was checked so far.
   std::uint64_t prefixChecks() const { return prefix_checks_; }
-  std::size_t bytes() const {
-    return dist_.capacity() * sizeof(int) + queue_.capacity() * sizeof(std::uint32_t);
-  }
+  std::size_t bytes() const { return dist_.capacity() * sizeof(int) + queue_.bytes(); }
 
   /// The most leading joints, at most dof - 1, whose lattice has at most `max_cells`
   /// cells; 0 if not even the first one's does.
@@ -67,9 +66,12 @@ class PrefixDistance {
   ArmChecker& checker_;
   std::size_t joints_;
   std::vector<std::uint32_t> stride_, size_;  ///< per joint: cell stride, number of values
+  /// per joint: 2^64 / size + 1, so that a cell's digit is a multiply, not a division
+  /// (three divisions were a fifth of a cell's expansion)
+  std::vector<std::uint64_t> inverse_;
   std::vector<bool> wraps_;
-  std::vector<int> dist_;  ///< per cell: kUnseen, kBlocked or its distance
-  std::vector<std::uint32_t> queue_;
+  std::vector<int> dist_;               ///< per cell: kUnseen, kBlocked or its distance
+  ChunkedVector<std::uint32_t> queue_;  ///< grows without copying (millions of cells)
   std::size_t head_ = 0;
   bool started_ = false;
   std::uint32_t goal_cell_ = 0;
