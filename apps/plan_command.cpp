@@ -25,7 +25,7 @@ const char kUsage[] =
     "usage: mpm plan [scene options] --start a,b,... (--goal c,d,... | --goal-xy x,y\n"
     "                [--goal-tolerance E]) [--planner astar|wastar|lazy-astar] [--weight W]\n"
     "                [--units U] [--checks-per-step C] [--cost unit|smooth] [--smoothness c]\n"
-    "                [--heuristic prefix|l1] [--escalate-after N] [--no-shortcut]\n"
+    "                [--heuristic prefix|l1] [--escalate-after N] [--one-way] [--no-shortcut]\n"
     "                [--time-limit S] [--max-expansions N] [--memory-limit MB] [--json]\n"
     "                [--path-out FILE]\n"
     "Plans on the lattice of joint angles (U steps per turn) from --start to a goal\n"
@@ -46,7 +46,10 @@ const char kUsage[] =
     "  --escalate-after N    cfg goals on arms of 4+ joints: start over with the prefix\n"
     "                        over three joints after N expansions (default 262144; 0\n"
     "                        never); its set-up costs up to a second, and it cuts the\n"
-    "                        expansions of hard tasks several times\n"
+    "                        expansions of hard tasks several times; the second search\n"
+    "                        runs from both ends in turns, the first to end answering\n"
+    "  --one-way             start over forward only (the same cost, the other way's\n"
+    "                        time saved where the forward search is the faster)\n"
     "  --no-shortcut         keep a WA* path as the search found it (default: shortcut it\n"
     "                        on the lattice, every move checked as the search checks them;\n"
     "                        A* paths are optimal and never shortcut)\n"
@@ -125,8 +128,9 @@ void printSummary(std::ostream& out, const LatticePlan& plan, const PlannerChoic
       << " ms), search memory " << s.memory_bytes / 1024 << " KiB\n";
   if (plan.escalated) {
     out << "started over with the prefix heuristic over more joints (--escalate-after); the "
-           "counts add up both runs\n";
+           "counts add up all runs\n";
   }
+  if (plan.backward) out << "found by the search from the goal (--one-way: forward only)\n";
   if (const auto& sc = plan.shortcut) {
     out << "shortcut: cost " << sc->cost_before << " -> " << sc->cost_after << " (" << sc->shortcuts
         << " sub-paths replaced), " << sc->edges_checked << " edges checked, "
@@ -140,7 +144,7 @@ int runPlan(const std::vector<std::string>& argv) {
                                   "cost",         "smoothness", "time-limit", "max-expansions",
                                   "memory-limit", "path-out",   "heuristic",  "escalate-after"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
-  const cli::Arguments args(argv, valued, {"json", "no-shortcut"});
+  const cli::Arguments args(argv, valued, {"json", "no-shortcut", "one-way"});
 
   const PlannerChoice planner = choosePlanner(args);
   const int units = static_cast<int>(args.integer("units", Lattice::kDefaultUnits, 4, 1 << 16));
@@ -192,6 +196,7 @@ int runPlan(const std::vector<std::string>& argv) {
   options.problem.cost = cost;
   options.problem.prefix_heuristic = prefix_heuristic;
   options.escalation.after = static_cast<std::uint64_t>(escalate_after);
+  options.escalation.both_directions = !args.flag("one-way");
   options.shortcut = !args.flag("no-shortcut");
   options.search.weight = planner.weight;
   options.search.lazy = planner.lazy;
@@ -218,6 +223,7 @@ int runPlan(const std::vector<std::string>& argv) {
                                     {"cost_model", cost.name()},
                                     {"heuristic", heuristic},
                                     {"escalate_after", options.escalation.after},
+                                    {"both_ways", options.escalation.both_directions},
                                     {"shortcut", options.shortcut},
                                     {"start_units", task.start}};
   if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();

@@ -48,6 +48,7 @@ nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& pla
   j["stats"] = statsToJson(plan.search.stats);
   j["stats"]["shortcut"] = plan.shortcut ? shortcutToJson(*plan.shortcut) : nullptr;
   j["stats"]["escalated"] = plan.escalated;
+  j["stats"]["backward"] = plan.backward;
   return j;
 }
 

@@ -28,7 +28,7 @@ const char kUsage[] =
     "                             [--checks-per-step C] [--kind cfg|xy] [--planners LIST]\n"
     "                             [--tasks FILE [--first N]] [--time-limit S]\n"
     "                             [--heuristic prefix|l1] [--prefix-cells N]\n"
-    "                             [--escalate-after N] [--no-shortcut]\n"
+    "                             [--escalate-after N] [--one-way] [--no-shortcut]\n"
     "  --tasks FILE: a task set (.json) or a paper task file (.scen) instead of random tasks\n"
     "  --first N: only the first N tasks of FILE\n"
     "  LIST: comma-separated from astar, wastarW (W >= 1, e.g. wastar2, wastar5), lazy-astar\n"
@@ -38,6 +38,7 @@ const char kUsage[] =
     "        units; 2^25 covers three, 256 x 257 x 257 cells)\n"
     "  --escalate-after N: start a cfg search over with the prefix over three joints after N\n"
     "        expansions (default 2^18, as mpm plan; 0 never)\n"
+    "  --one-way: start over forward only, not from both ends in turns (mpm plan --one-way)\n"
     "  --no-shortcut: keep WA*'s paths as the search found them (mpm plan --no-shortcut)\n";
 
 struct PlannerSpec {
@@ -58,7 +59,7 @@ int run(const std::vector<std::string>& argv) {
                                   "kind",  "planners",  "tasks",        "time-limit",
                                   "first", "heuristic", "prefix-cells", "escalate-after"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
-  const cli::Arguments args(argv, valued, {"no-shortcut"});
+  const cli::Arguments args(argv, valued, {"no-shortcut", "one-way"});
   const int count = static_cast<int>(args.integer("count", 200, 1, 1000000));
   const auto seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1L << 62));
   const int units = static_cast<int>(args.integer("units", Lattice::kDefaultUnits, 4, 1 << 16));
@@ -102,6 +103,7 @@ int run(const std::vector<std::string>& argv) {
       args.integer("prefix-cells", static_cast<long>(base.problem.prefix_cells), 1, 1L << 31));
   base.escalation.after = static_cast<std::uint64_t>(
       args.integer("escalate-after", static_cast<long>(base.escalation.after), 0, 1L << 62));
+  base.escalation.both_directions = !args.flag("one-way");
   base.shortcut = !args.flag("no-shortcut");
 
   // The tasks, and the optimum of each where known (A* at w = 1 otherwise).

@@ -91,6 +91,8 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si) : ob::Planner(
                               &LatticePlanner::getMaxExpansions, "0:1000:100000000");
   declareParam<std::uint64_t>("escalate_after", this, &LatticePlanner::setEscalateAfter,
                               &LatticePlanner::getEscalateAfter, "0:65536:100000000");
+  declareParam<bool>("both_ways", this, &LatticePlanner::setBothWays, &LatticePlanner::getBothWays,
+                     "0,1");
   declareParam<double>("max_memory_mb", this, &LatticePlanner::setMaxMemoryMb,
                        &LatticePlanner::getMaxMemoryMb, "0.:64.:65536.");
   declareParam<double>("time_limit", this, &LatticePlanner::setTimeLimit,
@@ -197,6 +199,7 @@ void LatticePlanner::clear() {
   status_ = SearchStatus::kNoPath;
   stats_ = SearchStats{};
   escalated_ = false;
+  backward_ = false;
   shortcut_stats_.reset();
   search_cost_ = 0.0;
   goal_key_ = 0;
@@ -400,9 +403,27 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   has_start_key_ = true;
   PrefixEscalation escalation;
   escalation.after = custom_goal ? 0 : escalate_after_;  // a custom goal has its own heuristic
-  const SearchResult result =
-      searchWithEscalation(problem, recorder, start_key_, options, escalation, &escalated_,
-                           [&recorder] { recorder.clearTree(); });
+  escalation.both_directions = both_ways_;
+  // The search from the goal (PrefixEscalation): its tree is not exported, its expansions
+  // count in the planner's progress properties all the same.
+  std::optional<LatticeProblem> backward_problem;
+  std::optional<RecordingProblem> backward_recorder;
+  BackwardFactory backward;
+  if (const auto* cfg = std::get_if<ConfigurationGoal>(&lattice_goal); cfg && !custom_goal) {
+    backward = [&, goal = cfg->config] {
+      backward_problem.emplace(lattice, *checker, ConfigurationGoal{start_config}, problem_options,
+                               max_ee_step);
+      backward_recorder.emplace(*backward_problem, false, expansions_, edge_evaluations_);
+      return SearchDirection{*backward_problem, *backward_recorder,
+                             backward_problem->startKey(goal)};
+    };
+  }
+  EscalationOutcome outcome;
+  const SearchResult result = searchWithEscalation(
+      {problem, recorder, start_key_}, options, escalation, &outcome,
+      [&recorder] { recorder.clearTree(); }, backward);
+  escalated_ = outcome.escalated;
+  backward_ = outcome.backward;
   tree_edges_ = recorder.takeTreeEdges();
   path_keys_ = result.path;
   status_ = result.status;

@@ -1,7 +1,7 @@
 // Starting a cfg search over with a wider prefix heuristic (PrefixEscalation): the optimum
 // of a brute-force Dijkstra still, the second run exactly the search that the wider
-// heuristic alone makes, the statistics the sum of both runs, and the limits those of the
-// whole.
+// heuristic alone makes (or, searching both ways, the answer of exactly that search forward
+// or backward), the statistics the sum of all runs, and the limits those of the whole.
 
 #include <gtest/gtest.h>
 
@@ -30,6 +30,15 @@ LatticePlannerOptions twoThenThree() {
   options.problem.prefix_cells = kTwoJoints;
   options.escalation.after = kAfter;
   options.escalation.cells = kThreeJoints;
+  // Turns short enough that both ways get several on these small searches.
+  options.escalation.turn = 5;
+  options.escalation.fair_share = 2;
+  return options;
+}
+
+LatticePlannerOptions forwardOnly() {
+  LatticePlannerOptions options = twoThenThree();
+  options.escalation.both_directions = false;
   return options;
 }
 
@@ -87,14 +96,15 @@ TEST(PrefixEscalation, TheSecondRunIsTheWiderSearchAndTheCountsAddUp) {
     const LatticeTask task{randomFree(rng, world.lattice, world.arm),
                            ConfigurationGoal{randomFree(rng, world.lattice, world.arm)}};
     const LatticePlan both =
-        planOnLattice(world.lattice, world.arm, world.reach, task, twoThenThree());
+        planOnLattice(world.lattice, world.arm, world.reach, task, forwardOnly());
     if (!both.escalated) continue;
     ++compared;
-    LatticePlannerOptions first = twoThenThree();
+    EXPECT_FALSE(both.backward);
+    LatticePlannerOptions first = forwardOnly();
     first.escalation.after = 0;
     first.search.max_expansions = kAfter;
     const LatticePlan a = planOnLattice(world.lattice, world.arm, world.reach, task, first);
-    LatticePlannerOptions wide = twoThenThree();
+    LatticePlannerOptions wide = forwardOnly();
     wide.problem.prefix_cells = kThreeJoints;
     const LatticePlan b = planOnLattice(world.lattice, world.arm, world.reach, task, wide);
     EXPECT_FALSE(a.escalated);
@@ -112,6 +122,90 @@ TEST(PrefixEscalation, TheSecondRunIsTheWiderSearchAndTheCountsAddUp) {
     EXPECT_EQ(s.max_open, std::max(sa.max_open, sb.max_open));
   }
   EXPECT_GT(compared, 3);
+}
+
+TEST(PrefixEscalation, BothWaysAnswerAsTheSearchOfTheWayThatEndedFirst) {
+  std::mt19937 rng(5);
+  int forward = 0, backward = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    World world(rng);
+    const LatticeConfig start = randomFree(rng, world.lattice, world.arm);
+    const LatticeConfig goal = randomFree(rng, world.lattice, world.arm);
+    const LatticePlan plan = planOnLattice(world.lattice, world.arm, world.reach,
+                                           {start, ConfigurationGoal{goal}}, twoThenThree());
+    if (!plan.escalated || plan.search.status != SearchStatus::kSolved) continue;
+    // Each way alone, with the wide prefix from the start: what the two turns resumed.
+    LatticePlannerOptions wide = forwardOnly();
+    wide.problem.prefix_cells = kThreeJoints;
+    const LatticePlan there = planOnLattice(world.lattice, world.arm, world.reach,
+                                            {start, ConfigurationGoal{goal}}, wide);
+    const LatticePlan back = planOnLattice(world.lattice, world.arm, world.reach,
+                                           {goal, ConfigurationGoal{start}}, wide);
+    ASSERT_EQ(there.search.status, SearchStatus::kSolved);
+    ASSERT_EQ(back.search.status, SearchStatus::kSolved);
+    EXPECT_EQ(there.search.cost, back.search.cost) << "the same optimum both ways";
+    EXPECT_EQ(plan.search.cost, there.search.cost);
+    ASSERT_FALSE(plan.path.empty());
+    EXPECT_EQ(plan.path.front(), start);
+    EXPECT_EQ(plan.path.back(), goal);
+    // The counts cover the first run and both ways' turns, the winner's whole search.
+    const LatticePlan& own = plan.backward ? back : there;
+    EXPECT_GE(plan.search.stats.expansions, kAfter + own.search.stats.expansions);
+    if (plan.backward) {
+      ++backward;
+      std::vector<LatticeConfig> reversed(back.path.rbegin(), back.path.rend());
+      EXPECT_EQ(plan.path, reversed) << "trial " << trial;
+    } else {
+      ++forward;
+      EXPECT_EQ(plan.path, there.path) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(forward, 0);
+  EXPECT_GT(backward, 0) << "no task solved backward: the test does not reach that way";
+}
+
+TEST(PrefixEscalation, BothWaysOnlyWhereTheProblemIsReversible) {
+  std::mt19937 rng(5);
+  int escalated = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    World world(rng);
+    const LatticeTask task{randomFree(rng, world.lattice, world.arm),
+                           ConfigurationGoal{randomFree(rng, world.lattice, world.arm)}};
+    // Turn costs depend on the way a path is walked: forward only, the same search as
+    // without the option.
+    LatticePlannerOptions smooth = twoThenThree();
+    smooth.problem.cost = CostModel::smooth(1.0);
+    LatticePlannerOptions smooth_forward = smooth;
+    smooth_forward.escalation.both_directions = false;
+    const LatticePlan a = planOnLattice(world.lattice, world.arm, world.reach, task, smooth);
+    const LatticePlan b =
+        planOnLattice(world.lattice, world.arm, world.reach, task, smooth_forward);
+    escalated += a.escalated;
+    EXPECT_FALSE(a.backward);
+    EXPECT_EQ(a.path, b.path);
+    EXPECT_EQ(a.search.stats.expansions, b.search.stats.expansions);
+  }
+  EXPECT_GT(escalated, 3);
+}
+
+TEST(PrefixEscalation, BothWaysRejectsAZeroTurn) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    World world(rng);
+    const LatticeTask task{randomFree(rng, world.lattice, world.arm),
+                           ConfigurationGoal{randomFree(rng, world.lattice, world.arm)}};
+    LatticePlannerOptions options = twoThenThree();
+    if (!planOnLattice(world.lattice, world.arm, world.reach, task, options).escalated) continue;
+    options.escalation.turn = 0;
+    EXPECT_THROW(planOnLattice(world.lattice, world.arm, world.reach, task, options),
+                 std::invalid_argument);
+    options.escalation.turn = 5;
+    options.escalation.fair_share = 0;
+    EXPECT_THROW(planOnLattice(world.lattice, world.arm, world.reach, task, options),
+                 std::invalid_argument);
+    return;
+  }
+  FAIL() << "no task started over";
 }
 
 TEST(PrefixEscalation, LimitsHoldForBothRunsTogether) {

@@ -248,6 +248,51 @@ TEST_F(LatticePlannerTest, StartsOverWithAWiderPrefixOnFourLinks) {
   EXPECT_EQ(core.search.stats.generated, stats.generated);
 }
 
+// A 4-link task whose search from the goal ends first once it starts over both ways: the
+// OMPL planner returns that path start first, valid by OMPL's own check at the planner's
+// resolution, at the cost the forward search alone finds, as the lattice layer does.
+TEST_F(LatticePlannerTest, StartsOverFromBothEnds) {
+  const auto scene =
+      mujoco::Scene::load(mujoco::SceneSource::fromFile(scenePath("arm4_experiment.xml")));
+  const auto si = makeSpaceInformation(scene);
+  const double step = 2 * M_PI / 64;
+  const std::vector<int> start{17, 12, 20, -3}, goal{11, -29, 3, -12};
+  auto radians = [step](const std::vector<int>& v) {
+    std::vector<double> q;
+    for (int x : v) q.push_back(x * step);
+    return q;
+  };
+  auto solve = [&](bool both_ways) {
+    auto ss = cfgSetup(si, radians(start), radians(goal));
+    planner_->setUnits(64);
+    planner_->setEscalateAfter(200);
+    planner_->setBothWays(both_ways);
+    EXPECT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION) << planner_->message();
+    EXPECT_TRUE(planner_->escalated());
+    const auto& path = ss->getSolutionPath();
+    EXPECT_TRUE(path.check());
+    EXPECT_LT(si->distance(path.getState(0), ss->getProblemDefinition()->getStartState(0)), 1e-9);
+    return planner_->latticeCost();
+  };
+  const double one_way = solve(false);
+  EXPECT_FALSE(planner_->foundBackward());
+  const double both = solve(true);
+  EXPECT_TRUE(planner_->foundBackward()) << "the task no longer tests the backward way";
+  EXPECT_EQ(both, one_way);
+
+  const Lattice lattice(64, scene->jointRanges());
+  const auto checker = mujoco::makeArmChecker(scene);
+  LatticePlannerOptions options;
+  options.escalation.after = 200;
+  const LatticePlan core =
+      planOnLattice(lattice, *checker, scene->reach(), {start, ConfigurationGoal{goal}}, options);
+  ASSERT_EQ(core.search.status, SearchStatus::kSolved);
+  EXPECT_TRUE(core.backward);
+  EXPECT_EQ(core.search.cost, both);
+  EXPECT_EQ(core.path.front(), start);
+  EXPECT_EQ(core.path.back(), goal);
+}
+
 TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
   const auto si = makeSpaceInformation(defaultScene());
   LatticePlanner planner(si);
@@ -260,6 +305,7 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
                                                                    {"goal_tolerance", "0.125"},
                                                                    {"max_expansions", "12345"},
                                                                    {"escalate_after", "1000"},
+                                                                   {"both_ways", "0"},
                                                                    {"max_memory_mb", "512"},
                                                                    {"prefix_heuristic", "0"},
                                                                    {"shortcut", "0"},
@@ -280,6 +326,7 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
   EXPECT_TRUE(planner.getLazy());
   EXPECT_EQ(planner.getUnits(), 128);
   EXPECT_EQ(planner.getEscalateAfter(), 1000u);
+  EXPECT_FALSE(planner.getBothWays());
   EXPECT_EQ(planner.getCostModel(), "smooth");
   EXPECT_EQ(planner.getMaxExpansions(), 12345u);
   EXPECT_FALSE(planner.getExportTree());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,35 +28,117 @@ void requireOnLattice(const Lattice& lattice, const LatticeConfig& config, const
 
 }  // namespace
 
-SearchResult searchWithEscalation(LatticeProblem& problem, SearchProblem& searched, StateKey start,
-                                  const SearchOptions& options, const PrefixEscalation& escalation,
-                                  bool* escalated, const std::function<void()>& on_restart) {
-  if (escalated) *escalated = false;
+namespace {
+
+void addRun(SearchStats& total, const SearchStats& run) {
+  total.expansions += run.expansions;
+  total.generated += run.generated;
+  total.edge_evaluations += run.edge_evaluations;
+  total.max_open = std::max(total.max_open, run.max_open);
+  total.max_closed = std::max(total.max_closed, run.max_closed);
+  total.memory_bytes = std::max(total.memory_bytes, run.memory_bytes);
+  total.time_total_ms += run.time_total_ms;
+  total.time_edge_checks_ms += run.time_edge_checks_ms;
+}
+
+/// The second run of searchWithEscalation with a search from the goal beside the forward
+/// one, in turns (PrefixEscalation).
+SearchResult searchBothWays(const SearchDirection& forward, const SearchDirection& backward,
+                            const SearchOptions& options, const PrefixEscalation& escalation,
+                            std::uint64_t budget, EscalationOutcome* outcome) {
+  struct Way {
+    ResumableSearch search;
+    SearchResult last;
+    bool started = false;
+  };
+  Way ways[2] = {{ResumableSearch(forward.searched, forward.start, options), {}, false},
+                 {ResumableSearch(backward.searched, backward.start, options), {}, false}};
+  std::uint64_t spent = 0;  // both ways' expansions
+  while (true) {
+    // The way whose bound is higher, unless the other has had fewer than 1 / fair_share of
+    // the turns (expansions) so far; ties (and the very first turns) alternate, forward first.
+    const std::uint64_t e0 = ways[0].last.stats.expansions, e1 = ways[1].last.stats.expansions;
+    int next;
+    if (!ways[0].started) {
+      next = 0;
+    } else if (!ways[1].started) {
+      next = 1;
+    } else if (e0 > escalation.fair_share * e1) {
+      next = 1;
+    } else if (e1 > escalation.fair_share * e0) {
+      next = 0;
+    } else {
+      const double f0 = ways[0].search.lastF(), f1 = ways[1].search.lastF();
+      next = f0 != f1 ? (f1 > f0 ? 1 : 0) : (e1 < e0 ? 1 : 0);
+    }
+    Way& way = ways[next];
+    way.started = true;
+    const std::uint64_t turn = std::min(escalation.turn, budget - spent);
+    // The memory limit holds for both ways together: this turn may use what the other
+    // does not hold.
+    const std::uint64_t other = ways[1 - next].search.bytes();
+    const std::uint64_t memory =
+        options.max_memory_bytes > other ? options.max_memory_bytes - other : 0;
+    const std::uint64_t before = way.last.stats.expansions;
+    way.last = way.search.run(before + turn, memory);
+    spent += way.last.stats.expansions - before;
+    const bool turn_over = way.last.status == SearchStatus::kExpansionLimit;
+    if (turn_over && spent < budget) continue;
+
+    SearchResult result = way.last;
+    const SearchStats own = result.stats;
+    result.stats = ways[1 - next].last.stats;
+    addRun(result.stats, own);
+    result.stats.memory_bytes = own.memory_bytes + ways[1 - next].last.stats.memory_bytes;
+    if (next == 1) {
+      // Unit moves and their checks are the same both ways (isReversible): the backward
+      // path read from its end is a forward path of the same cost.
+      std::reverse(result.path.begin(), result.path.end());
+      if (outcome) outcome->backward = result.status == SearchStatus::kSolved;
+    }
+    return result;
+  }
+}
+
+}  // namespace
+
+SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOptions& options,
+                                  const PrefixEscalation& escalation, EscalationOutcome* outcome,
+                                  const std::function<void()>& on_restart,
+                                  const BackwardFactory& backward) {
+  if (outcome) *outcome = EscalationOutcome{};
+  LatticeProblem& problem = forward.problem;
   const std::size_t joints = problem.prefixDistance() ? problem.prefixDistance()->joints() : 0;
   const bool can_widen = escalation.after > 0 && escalation.after < options.max_expansions &&
                          problem.prefixDistance() &&
                          PrefixDistance::jointsFor(problem.lattice(), escalation.cells) > joints;
-  if (!can_widen) return bestFirstSearch(searched, start, options);
+  if (!can_widen) return bestFirstSearch(forward.searched, forward.start, options);
+  const bool both = escalation.both_directions && backward && problem.isReversible();
+  if (both && (escalation.turn == 0 || escalation.fair_share == 0)) {
+    throw std::invalid_argument("PrefixEscalation: turn and fair_share must be >= 1, got " +
+                                std::to_string(escalation.turn) + " and " +
+                                std::to_string(escalation.fair_share));
+  }
 
   SearchOptions first = options;
   first.max_expansions = escalation.after;
-  SearchResult result = bestFirstSearch(searched, start, first);
+  SearchResult result = bestFirstSearch(forward.searched, forward.start, first);
   if (result.status != SearchStatus::kExpansionLimit) return result;
   if (!problem.widenPrefixHeuristic(escalation.cells)) return result;
-  if (escalated) *escalated = true;
+  if (outcome) outcome->escalated = true;
   if (on_restart) on_restart();
-  SearchOptions second = options;
-  second.max_expansions = options.max_expansions - result.stats.expansions;
+  const std::uint64_t budget = options.max_expansions - result.stats.expansions;
   const SearchStats before = result.stats;
-  result = bestFirstSearch(searched, start, second);
-  SearchStats& s = result.stats;
-  s.expansions += before.expansions;
-  s.generated += before.generated;
-  s.edge_evaluations += before.edge_evaluations;
-  s.max_open = std::max(s.max_open, before.max_open);
-  s.memory_bytes = std::max(s.memory_bytes, before.memory_bytes);
-  s.time_total_ms += before.time_total_ms;
-  s.time_edge_checks_ms += before.time_edge_checks_ms;
+  if (both) {
+    const SearchDirection back = backward();
+    back.problem.widenPrefixHeuristic(escalation.cells);
+    result = searchBothWays(forward, back, options, escalation, budget, outcome);
+  } else {
+    SearchOptions second = options;
+    second.max_expansions = budget;
+    result = bestFirstSearch(forward.searched, forward.start, second);
+  }
+  addRun(result.stats, before);
   return result;
 }
 
@@ -107,8 +190,23 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     }
   }
 
-  plan.search = searchWithEscalation(problem, problem, problem.startKey(task.start), options.search,
-                                     options.escalation, &plan.escalated);
+  // The search from the goal, if the escalation asks for it: the same problem, start and
+  // goal swapped (only cfg goals are reversible).
+  std::optional<LatticeProblem> backward_problem;
+  BackwardFactory backward;
+  if (const auto* cfg = std::get_if<ConfigurationGoal>(&task.goal)) {
+    backward = [&, goal = cfg->config] {
+      backward_problem.emplace(lattice, checker, ConfigurationGoal{task.start}, options.problem,
+                               step);
+      return SearchDirection{*backward_problem, *backward_problem,
+                             backward_problem->startKey(goal)};
+    };
+  }
+  EscalationOutcome outcome;
+  plan.search = searchWithEscalation({problem, problem, problem.startKey(task.start)},
+                                     options.search, options.escalation, &outcome, {}, backward);
+  plan.escalated = outcome.escalated;
+  plan.backward = outcome.backward;
   plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
   if (options.shortcut && options.search.weight > 1.0 &&
       plan.search.status == SearchStatus::kSolved) {

@@ -110,6 +110,10 @@ class LatticePlanner : public ompl::base::Planner {
   /// three joints after this many expansions (PrefixEscalation; default 2^18); 0: never.
   void setEscalateAfter(std::uint64_t n) { escalate_after_ = n; }
   std::uint64_t getEscalateAfter() const { return escalate_after_; }
+  /// Whether the search that starts over runs from both ends in turns (default) or forward
+  /// only (mpm::PrefixEscalation::both_directions).
+  void setBothWays(bool both) { both_ways_ = both; }
+  bool getBothWays() const { return both_ways_; }
   void setMaxExpansions(std::uint64_t n);  ///< 0: unlimited
   std::uint64_t getMaxExpansions() const { return max_expansions_; }
   void setMaxMemoryMb(double mb);  ///< search memory limit in MiB; 0: unlimited
@@ -125,6 +129,9 @@ class LatticePlanner : public ompl::base::Planner {
   /// Whether the last solve started over with a wider prefix heuristic (its statistics
   /// then add up both runs).
   bool escalated() const { return escalated_; }
+  /// Whether the last solve's path was found by the search from the goal (it started over,
+  /// and searched both ways: mpm::PrefixEscalation).
+  bool foundBackward() const { return backward_; }
   /// The last solve's shortcut, if the path was shortcut.
   const std::optional<PathShortcutStats>& shortcutStats() const { return shortcut_stats_; }
   const std::string& message() const { return message_; }
@@ -149,6 +156,7 @@ class LatticePlanner : public ompl::base::Planner {
   double goal_tolerance_ = 0.0;
   std::uint64_t max_expansions_ = 0;
   std::uint64_t escalate_after_ = PrefixEscalation{}.after;
+  bool both_ways_ = PrefixEscalation{}.both_directions;
   double max_memory_mb_ = 0.0;
   bool export_tree_ = true;
 
@@ -157,6 +165,7 @@ class LatticePlanner : public ompl::base::Planner {
   SearchStatus status_ = SearchStatus::kNoPath;
   SearchStats stats_;
   bool escalated_ = false;
+  bool backward_ = false;
   std::optional<PathShortcutStats> shortcut_stats_;
   double search_cost_ = 0.0;
   std::string message_;

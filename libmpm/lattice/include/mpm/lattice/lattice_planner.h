@@ -26,9 +26,23 @@ namespace mpm {
 /// with a prefix over as many joints as `cells` allows (if that is more). Both runs are
 /// complete A* (or WA*) searches with admissible, consistent heuristics, so costs stay
 /// optimal (within w); a count of expansions, not time, keeps the plans reproducible.
+///
+/// Where the problem allows it (LatticeProblem::isReversible), the second run also searches
+/// from the goal back to the start, in turns with the forward search on the same thread.
+/// Why: a hard task is usually hard one way only. Of the 100 `arm4_cfg` tasks, A* in 10 s
+/// solved 87 forward, 90 backward and 94 either way (PERFORMANCE.md): the search from the end
+/// inside a cul-de-sac climbs out of it, the one from outside fills it. Both searches bound
+/// the same optimal cost from below by the f value they have closed (ResumableSearch::
+/// lastF), so the next turn goes to the one whose bound is higher (nearer the end), the other
+/// getting at least one turn in `fair_share` so that a bound stuck on a plateau cannot starve
+/// it. The first to end gives the answer: costs are the same either way (optimal, or within w
+/// of it), paths may differ.
 struct PrefixEscalation {
   std::uint64_t after = std::uint64_t{1} << 18;  ///< 0: never start over
   std::size_t cells = std::size_t{1} << 25;      ///< 3 joints at 256 units (16.9 M cells)
+  bool both_directions = true;                   ///< search back from the goal too
+  std::uint64_t turn = std::uint64_t{1} << 16;   ///< expansions per turn
+  unsigned fair_share = 8;                       ///< >= 1: see above
 };
 
 struct LatticePlannerOptions {
@@ -51,8 +65,11 @@ struct LatticePlan {
   std::string message;                        ///< why, for every status but kSolved
   std::optional<PathShortcutStats> shortcut;  ///< when the path was shortcut
   /// Whether the search started over with a wider prefix heuristic (PrefixEscalation); its
-  /// statistics then add up both runs.
+  /// statistics then add up both runs (and both directions).
   bool escalated = false;
+  /// Whether the plan was found by the search from the goal (PrefixEscalation); its path is
+  /// given start first all the same.
+  bool backward = false;
 };
 
 /// What the planner needs to know of the arm's geometry besides collisions.
@@ -71,14 +88,35 @@ struct ArmReach {
 LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const ArmReach& reach,
                           const LatticeTask& task, const LatticePlannerOptions& options);
 
-/// bestFirstSearch(searched, start, options) under `escalation`: `searched` is `problem` or a
-/// wrapper of it (the OMPL planner records the tree), `on_restart` runs before the second
-/// run. Limits (expansions, memory, deadline, stop) hold for both runs together; the result's
-/// statistics add up both runs (peaks: the larger). `escalated` says whether it started over.
-SearchResult searchWithEscalation(LatticeProblem& problem, SearchProblem& searched, StateKey start,
-                                  const SearchOptions& options, const PrefixEscalation& escalation,
-                                  bool* escalated = nullptr,
-                                  const std::function<void()>& on_restart = {});
+/// One direction's search: the lattice problem, the SearchProblem searched (`problem` or a
+/// wrapper of it: the OMPL planner records the tree and counts), and the start's key.
+struct SearchDirection {
+  LatticeProblem& problem;
+  SearchProblem& searched;
+  StateKey start;
+};
+
+/// Makes the search from the goal back to the start when it is first needed: a problem
+/// whose goal is the forward start, on the same lattice, checker and options. The caller
+/// owns what it makes, until searchWithEscalation returns.
+using BackwardFactory = std::function<SearchDirection()>;
+
+/// Which ways searchWithEscalation searched.
+struct EscalationOutcome {
+  bool escalated = false;  ///< started over with the wider prefix heuristic
+  bool backward = false;   ///< the result is the backward search's (path given start first)
+};
+
+/// bestFirstSearch(forward.searched, forward.start, options) under `escalation`:
+/// `on_restart` runs before the second run, `backward` (if given, and the problem is
+/// reversible) makes the search from the goal. Limits (expansions, memory, deadline, stop)
+/// hold for all runs together; the result's statistics add up all runs (peaks: the larger,
+/// memory: the sum of what both directions held).
+SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOptions& options,
+                                  const PrefixEscalation& escalation,
+                                  EscalationOutcome* outcome = nullptr,
+                                  const std::function<void()>& on_restart = {},
+                                  const BackwardFactory& backward = {});
 
 /// "0 0" -> "(0, 0)": how configurations appear in messages.
 std::string formatConfig(const LatticeConfig& config);

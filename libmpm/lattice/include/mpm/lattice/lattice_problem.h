@@ -62,6 +62,16 @@ class LatticeProblem : public SearchProblem {
     return vertices_.growthBytes(2 * static_cast<std::size_t>(lattice_.numActions()));
   }
 
+  /// Whether the problem with start and goal swapped has the same paths, read backwards,
+  /// at the same costs: a cfg goal, and a cost model that prices a move alike both ways
+  /// (no turn costs, which depend on the previous move). A move's samples are then the
+  /// reverse move's, up to the rounding of their angles (each is stepped from its move's
+  /// start), so a path found backwards passes the forward checks too, barring a contact
+  /// within an ulp of a sample.
+  bool isReversible() const {
+    return !keep_action_ && std::holds_alternative<ConfigurationGoal>(goal_);
+  }
+
   /// The key of a configuration reached by no move (the start).
   StateKey startKey(const LatticeConfig& config) const;
   /// The search state of `config` reached by `action` (the lattice's noAction() for the
