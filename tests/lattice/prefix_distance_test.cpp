@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 
 #include "brute_force.h"
@@ -105,6 +106,50 @@ TEST(PrefixDistance, RejectsMisuse) {
   EXPECT_EQ(PrefixDistance::jointsFor(lattice, 16 * 17), 2u);
   EXPECT_EQ(PrefixDistance::jointsFor(lattice, 1 << 30), 2u) << "never the whole arm";
   EXPECT_EQ(PrefixDistance::jointsFor(lattice, 8), 0u);
+}
+
+// Two distances sharing their checks (the two ends of a search both ways): every cell's
+// distance as each alone gives it, the second checking only the cells the first has not.
+TEST(PrefixDistance, SharedChecksGiveTheSameDistances) {
+  std::mt19937 rng(8);
+  const Lattice lattice(12, test::toyJointRanges(4));
+  for (int trial = 0; trial < 4; ++trial) {
+    ToyArm arm({0.55, 0.5, 0.5, 0.45}, ToyArm::randomDiscs(rng, 6, 2.0, 0.15, 0.35));
+    const LatticeConfig a = randomFree(rng, lattice, arm), b = randomFree(rng, lattice, arm);
+    const std::vector<LatticeConfig> configs = test::allConfigs(lattice);
+    PrefixDistance alone_a(lattice, arm, a, 3), alone_b(lattice, arm, b, 3);
+    auto shared_b = std::make_unique<PrefixDistance>(lattice, arm, b, 3);
+    {
+      PrefixDistance shared_a(lattice, arm, a, 3);
+      shared_a.shareChecks(*shared_b);
+      // Half the cells asked of one, then all of both, in turns.
+      for (std::size_t i = 0; i < configs.size(); i += 2) {
+        EXPECT_EQ(shared_a.distance(configs[i].data()), alone_a.distance(configs[i].data()));
+      }
+      for (const LatticeConfig& c : configs) {
+        EXPECT_EQ(shared_b->distance(c.data()), alone_b.distance(c.data()));
+        EXPECT_EQ(shared_a.distance(c.data()), alone_a.distance(c.data()));
+      }
+      EXPECT_LT(shared_b->prefixChecks(), alone_b.prefixChecks()) << "trial " << trial;
+      EXPECT_LE(shared_a.prefixChecks() + shared_b->prefixChecks(),
+                alone_a.prefixChecks() + alone_b.prefixChecks());
+    }
+    // The first destroyed, the second goes on alone (its own distances all known by now).
+    for (const LatticeConfig& c : configs) {
+      EXPECT_EQ(shared_b->distance(c.data()), alone_b.distance(c.data()));
+    }
+  }
+}
+
+TEST(PrefixDistance, SharesChecksOnlyOfTheSameCells) {
+  const Lattice lattice(16, test::toyJointRanges(3)), other(16, test::toyJointRanges(3));
+  ToyArm arm({0.7, 0.7, 0.6}, {}), arm2({0.7, 0.7, 0.6}, {});
+  PrefixDistance two(lattice, arm, {0, 0, 0}, 2), one(lattice, arm, {0, 0, 0}, 1);
+  PrefixDistance elsewhere(other, arm, {0, 0, 0}, 2), checker2(lattice, arm2, {0, 0, 0}, 2);
+  EXPECT_THROW(two.shareChecks(one), std::invalid_argument);
+  EXPECT_THROW(two.shareChecks(elsewhere), std::invalid_argument);
+  EXPECT_THROW(two.shareChecks(checker2), std::invalid_argument);
+  EXPECT_NO_THROW(two.shareChecks(two));
 }
 
 }  // namespace

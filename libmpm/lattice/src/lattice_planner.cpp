@@ -57,12 +57,16 @@ SearchResult searchBothWays(const SearchDirection& forward, const SearchDirectio
   while (true) {
     // The way whose bound is higher, unless the other has had fewer than 1 / fair_share of
     // the turns (expansions) so far; ties (and the very first turns) alternate, forward first.
+    // WA*'s f (g + w h) bounds nothing: it alternates throughout (on arm4_cfg at w = 5 the
+    // f rule gave 9 s to a task that forward alone solves in 2.7 s).
     const std::uint64_t e0 = ways[0].last.stats.expansions, e1 = ways[1].last.stats.expansions;
     int next;
     if (!ways[0].started) {
       next = 0;
     } else if (!ways[1].started) {
       next = 1;
+    } else if (options.weight > 1.0) {
+      next = e1 < e0 ? 1 : 0;
     } else if (e0 > escalation.fair_share * e1) {
       next = 1;
     } else if (e1 > escalation.fair_share * e0) {
@@ -132,6 +136,8 @@ SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOp
   if (both) {
     const SearchDirection back = backward();
     back.problem.widenPrefixHeuristic(escalation.cells);
+    // Its distance to the start covers the cells the distance to the goal has checked.
+    problem.sharePrefixChecks(back.problem);
     result = searchBothWays(forward, back, options, escalation, budget, outcome);
   } else {
     SearchOptions second = options;

@@ -69,6 +69,15 @@ bool LatticeProblem::widenPrefixHeuristic(std::size_t max_cells) {
   return true;
 }
 
+bool LatticeProblem::sharePrefixChecks(LatticeProblem& other) {
+  if (!prefix_ || !other.prefix_ || &other.lattice_ != &lattice_ || &other.checker_ != &checker_ ||
+      other.prefix_->joints() != prefix_->joints()) {
+    return false;
+  }
+  prefix_->shareChecks(*other.prefix_);
+  return true;
+}
+
 StateKey LatticeProblem::startKey(const LatticeConfig& config) const {
   return stateKey(config.data(), lattice_.noAction());
 }

@@ -34,6 +34,22 @@ PrefixDistance::PrefixDistance(const Lattice& lattice, ArmChecker& checker,
   goal_cell_ = cellOf(goal.data());
 }
 
+PrefixDistance::~PrefixDistance() {
+  if (other_) other_->other_ = nullptr;
+}
+
+void PrefixDistance::shareChecks(PrefixDistance& other) {
+  if (&other == this) return;
+  if (&other.lattice_ != &lattice_ || &other.checker_ != &checker_ || other.joints_ != joints_) {
+    throw std::invalid_argument(
+        "PrefixDistance::shareChecks: the two cover different lattices, checkers or joints");
+  }
+  if (other_) other_->other_ = nullptr;
+  if (other.other_) other.other_->other_ = nullptr;
+  other_ = &other;
+  other.other_ = this;
+}
+
 std::size_t PrefixDistance::jointsFor(const Lattice& lattice, std::size_t max_cells) {
   std::size_t joints = 0, cells = 1;
   while (joints + 1 < lattice.dof()) {
@@ -54,9 +70,16 @@ std::uint32_t PrefixDistance::cellOf(const int* config) const {
 
 void PrefixDistance::discover(std::uint32_t cell, int distance) {
   // q_ holds the cell's values: check its links alone (the later joints' values do not
-  // matter to them, so they stay 0).
-  ++prefix_checks_;
-  if (checker_.isPrefixColliding(q_.data(), joints_)) {
+  // matter to them, so they stay 0). The other distance may have checked it already.
+  const int known = other_ ? other_->dist_[cell] : kUnseen;
+  bool blocked;
+  if (known != kUnseen) {
+    blocked = known == kBlocked;
+  } else {
+    ++prefix_checks_;
+    blocked = checker_.isPrefixColliding(q_.data(), joints_);
+  }
+  if (blocked) {
     dist_[cell] = kBlocked;
   } else {
     dist_[cell] = distance;

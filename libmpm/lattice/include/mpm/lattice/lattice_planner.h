@@ -35,8 +35,9 @@ namespace mpm {
 /// the same optimal cost from below by the f value they have closed (ResumableSearch::
 /// lastF), so the next turn goes to the one whose bound is higher (nearer the end), the other
 /// getting at least one turn in `fair_share` so that a bound stuck on a plateau cannot starve
-/// it. The first to end gives the answer: costs are the same either way (optimal, or within w
-/// of it), paths may differ.
+/// it. WA*'s f bounds nothing: with w > 1 the two take turns alike. The first to end gives
+/// the answer: costs are the same either way at w = 1 (optimal), within w of the optimum
+/// with w > 1; paths may differ.
 struct PrefixEscalation {
   std::uint64_t after = std::uint64_t{1} << 18;  ///< 0: never start over
   std::size_t cells = std::size_t{1} << 25;      ///< 3 joints at 256 units (16.9 M cells)

@@ -72,6 +72,11 @@ class LatticeProblem : public SearchProblem {
     return !keep_action_ && std::holds_alternative<ConfigurationGoal>(goal_);
   }
 
+  /// The prefix distance shares its cells' checks with `other`'s (PrefixDistance::
+  /// shareChecks), if both have one over the same joints of the same lattice and checker:
+  /// for the two ends of a search both ways. False if not.
+  bool sharePrefixChecks(LatticeProblem& other);
+
   /// The key of a configuration reached by no move (the start).
   StateKey startKey(const LatticeConfig& config) const;
   /// The search state of `config` reached by `action` (the lattice's noAction() for the

@@ -16,6 +16,9 @@
 //
 // Lazy: a breadth-first search from the goal's cell, resumed until the asked cell is
 // reached, so a query near the goal costs a few prefix checks, not the whole small lattice.
+// A hard 4-link task's queries reach most of a three-joint lattice (16.9 M cells at 256
+// units, a second of checks): the distance to the start that a search from the goal needs
+// takes the cells the distance to the goal has checked already, and vice versa (shareChecks).
 
 #include <cstddef>
 #include <cstdint>
@@ -36,6 +39,15 @@ class PrefixDistance {
   /// is not on the lattice. The checker must outlive this object.
   PrefixDistance(const Lattice& lattice, ArmChecker& checker, const LatticeConfig& goal,
                  std::size_t joints);
+  ~PrefixDistance();
+  PrefixDistance(const PrefixDistance&) = delete;
+  PrefixDistance& operator=(const PrefixDistance&) = delete;
+
+  /// From now on each of the two reads which cells collide from the other where it has
+  /// checked them, instead of checking them again; the same distances. Until either is
+  /// destroyed. Throws std::invalid_argument unless both cover the same joints of the same
+  /// lattice with the same checker (the same cells, the same verdicts).
+  void shareChecks(PrefixDistance& other);
 
   /// At least how many moves of the first joints() joints every collision-free path from
   /// `config` (dof() values, only the first joints() read) to the goal makes;
@@ -78,6 +90,7 @@ class PrefixDistance {
   std::vector<std::uint32_t> digit_;  ///< the expanded cell's values less their minimum
   std::vector<double> q_;
   std::uint64_t prefix_checks_ = 0;
+  PrefixDistance* other_ = nullptr;  ///< shareChecks
 };
 
 }  // namespace mpm
