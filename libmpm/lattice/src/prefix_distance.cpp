@@ -104,7 +104,8 @@ void PrefixDistance::loadCell(std::uint32_t cell) {
 void PrefixDistance::expandNext() {
   // The lattice's unit moves (Lattice::applyAction) on cell indices: joint i's value is the
   // cell's digit i in the mixed radix of the joints' sizes.
-  const std::uint32_t cell = queue_[head_++];
+  const std::uint32_t cell = queue_.front();
+  queue_.pop_front();
   const int next = dist_[cell] + 1;
   loadCell(cell);
   for (std::size_t i = 0; i < joints_; ++i) {
@@ -137,7 +138,7 @@ int PrefixDistance::distance(const int* config) {
   }
   const std::uint32_t cell = cellOf(config);
   // Breadth first with unit steps: a cell's distance is final when it is discovered.
-  while (dist_[cell] == kUnseen && head_ < queue_.size()) expandNext();
+  while (dist_[cell] == kUnseen && !queue_.empty()) expandNext();
   return dist_[cell] >= 0 ? dist_[cell] : kUnreachable;
 }
 

@@ -22,12 +22,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <vector>
 
 #include "mpm/lattice/arm_checker.h"
 #include "mpm/lattice/lattice.h"
-#include "mpm/search/chunked_vector.h"
 
 namespace mpm {
 
@@ -58,7 +58,9 @@ class PrefixDistance {
   std::size_t cells() const { return dist_.size(); }
   /// Cells whose prefix was checked so far.
   std::uint64_t prefixChecks() const { return prefix_checks_; }
-  std::size_t bytes() const { return dist_.capacity() * sizeof(int) + queue_.bytes(); }
+  std::size_t bytes() const {
+    return dist_.capacity() * sizeof(int) + queue_.size() * sizeof(std::uint32_t);
+  }
 
   /// The most leading joints, at most dof - 1, whose lattice has at most `max_cells`
   /// cells; 0 if not even the first one's does.
@@ -82,9 +84,11 @@ class PrefixDistance {
   /// (three divisions were a fifth of a cell's expansion)
   std::vector<std::uint64_t> inverse_;
   std::vector<bool> wraps_;
-  std::vector<int> dist_;               ///< per cell: kUnseen, kBlocked or its distance
-  ChunkedVector<std::uint32_t> queue_;  ///< grows without copying (millions of cells)
-  std::size_t head_ = 0;
+  std::vector<int> dist_;  ///< per cell: kUnseen, kBlocked or its distance
+  /// The breadth-first search's frontier, in blocks: never copied as it grows, its
+  /// expanded part freed (a vector kept all the millions of cells a hard task reaches and
+  /// copied them at each doubling).
+  std::deque<std::uint32_t> queue_;
   bool started_ = false;
   std::uint32_t goal_cell_ = 0;
   std::vector<std::uint32_t> digit_;  ///< the expanded cell's values less their minimum
