@@ -49,15 +49,27 @@ struct World {
   explicit World(std::mt19937& rng)
       : arm({0.55, 0.5, 0.5, 0.45}, ToyArm::randomDiscs(rng, 6, 2.0, 0.15, 0.35)),
         reach{arm.reachFromJoint(), {0, 0}} {}
+  /// A cfg task between two free configurations (maybe with no path between them).
+  LatticeTask randomTask(std::mt19937& rng) {
+    LatticeConfig start = randomFree(rng, lattice, arm);
+    return {std::move(start), ConfigurationGoal{randomFree(rng, lattice, arm)}};
+  }
 };
 
-TEST(PrefixEscalation, KeepsTheOptimumOfABruteForceDijkstra) {
-  std::mt19937 rng(5);
-  int escalated = 0, solved = 0;
-  for (int trial = 0; trial < 10; ++trial) {
+/// Calls check(world, task, trial) on `trials` random worlds, a random task in each.
+template <class Check>
+void forRandomTasks(unsigned seed, int trials, Check check) {
+  std::mt19937 rng(seed);
+  for (int trial = 0; trial < trials; ++trial) {
     World world(rng);
-    const LatticeTask task{randomFree(rng, world.lattice, world.arm),
-                           ConfigurationGoal{randomFree(rng, world.lattice, world.arm)}};
+    const LatticeTask task = world.randomTask(rng);
+    check(world, task, trial);
+  }
+}
+
+TEST(PrefixEscalation, KeepsTheOptimumOfABruteForceDijkstra) {
+  int escalated = 0, solved = 0;
+  forRandomTasks(5, 10, [&](World& world, const LatticeTask& task, int trial) {
     for (double weight : {1.0, 2.0}) {
       LatticePlannerOptions options = twoThenThree();
       options.search.weight = weight;
@@ -70,7 +82,7 @@ TEST(PrefixEscalation, KeepsTheOptimumOfABruteForceDijkstra) {
       escalated += plan.escalated;
       if (!optimum) {
         EXPECT_EQ(plan.search.status, SearchStatus::kNoPath);
-        continue;
+        return;
       }
       ASSERT_EQ(plan.search.status, SearchStatus::kSolved);
       ++solved;
@@ -83,21 +95,17 @@ TEST(PrefixEscalation, KeepsTheOptimumOfABruteForceDijkstra) {
         EXPECT_LE(plan.search.cost, weight * *optimum + 1e-9) << "trial " << trial;
       }
     }
-  }
+  });
   EXPECT_GT(escalated, 4) << "the tasks were too easy to start over: a useless test";
   EXPECT_GT(solved, 4);
 }
 
 TEST(PrefixEscalation, TheSecondRunIsTheWiderSearchAndTheCountsAddUp) {
-  std::mt19937 rng(5);
   int compared = 0;
-  for (int trial = 0; trial < 20; ++trial) {
-    World world(rng);
-    const LatticeTask task{randomFree(rng, world.lattice, world.arm),
-                           ConfigurationGoal{randomFree(rng, world.lattice, world.arm)}};
+  forRandomTasks(5, 20, [&](World& world, const LatticeTask& task, int /*trial*/) {
     const LatticePlan both =
         planOnLattice(world.lattice, world.arm, world.reach, task, forwardOnly());
-    if (!both.escalated) continue;
+    if (!both.escalated) return;
     ++compared;
     EXPECT_FALSE(both.backward);
     LatticePlannerOptions first = forwardOnly();
@@ -120,7 +128,7 @@ TEST(PrefixEscalation, TheSecondRunIsTheWiderSearchAndTheCountsAddUp) {
     EXPECT_EQ(s.edge_evaluations, sa.edge_evaluations + sb.edge_evaluations);
     EXPECT_EQ(s.max_closed, sb.max_closed);
     EXPECT_EQ(s.max_open, std::max(sa.max_open, sb.max_open));
-  }
+  });
   EXPECT_GT(compared, 3);
 }
 
@@ -165,12 +173,8 @@ TEST(PrefixEscalation, BothWaysAnswerAsTheSearchOfTheWayThatEndedFirst) {
 }
 
 TEST(PrefixEscalation, BothWaysOnlyWhereTheProblemIsReversible) {
-  std::mt19937 rng(5);
   int escalated = 0;
-  for (int trial = 0; trial < 20; ++trial) {
-    World world(rng);
-    const LatticeTask task{randomFree(rng, world.lattice, world.arm),
-                           ConfigurationGoal{randomFree(rng, world.lattice, world.arm)}};
+  forRandomTasks(5, 20, [&](World& world, const LatticeTask& task, int /*trial*/) {
     // Turn costs depend on the way a path is walked: forward only, the same search as
     // without the option.
     LatticePlannerOptions smooth = twoThenThree();
@@ -184,36 +188,27 @@ TEST(PrefixEscalation, BothWaysOnlyWhereTheProblemIsReversible) {
     EXPECT_FALSE(a.backward);
     EXPECT_EQ(a.path, b.path);
     EXPECT_EQ(a.search.stats.expansions, b.search.stats.expansions);
-  }
+  });
   EXPECT_GT(escalated, 3);
 }
 
 TEST(PrefixEscalation, BothWaysRejectsAZeroTurn) {
+  // Checked before the first run, whatever the task.
   std::mt19937 rng(5);
-  for (int trial = 0; trial < 20; ++trial) {
-    World world(rng);
-    const LatticeTask task{randomFree(rng, world.lattice, world.arm),
-                           ConfigurationGoal{randomFree(rng, world.lattice, world.arm)}};
-    LatticePlannerOptions options = twoThenThree();
-    if (!planOnLattice(world.lattice, world.arm, world.reach, task, options).escalated) continue;
-    options.escalation.turn = 0;
-    EXPECT_THROW(planOnLattice(world.lattice, world.arm, world.reach, task, options),
-                 std::invalid_argument);
-    options.escalation.turn = 5;
-    options.escalation.fair_share = 0;
-    EXPECT_THROW(planOnLattice(world.lattice, world.arm, world.reach, task, options),
-                 std::invalid_argument);
-    return;
-  }
-  FAIL() << "no task started over";
+  World world(rng);
+  const LatticeTask task = world.randomTask(rng);
+  LatticePlannerOptions options = twoThenThree();
+  options.escalation.turn = 0;
+  EXPECT_THROW(planOnLattice(world.lattice, world.arm, world.reach, task, options),
+               std::invalid_argument);
+  options.escalation.turn = 5;
+  options.escalation.fair_share = 0;
+  EXPECT_THROW(planOnLattice(world.lattice, world.arm, world.reach, task, options),
+               std::invalid_argument);
 }
 
 TEST(PrefixEscalation, LimitsHoldForBothRunsTogether) {
-  std::mt19937 rng(11);
-  for (int trial = 0; trial < 10; ++trial) {
-    World world(rng);
-    const LatticeTask task{randomFree(rng, world.lattice, world.arm),
-                           ConfigurationGoal{randomFree(rng, world.lattice, world.arm)}};
+  forRandomTasks(11, 10, [&](World& world, const LatticeTask& task, int /*trial*/) {
     LatticePlannerOptions options = twoThenThree();
     options.search.max_expansions = kAfter + 5;
     const LatticePlan plan = planOnLattice(world.lattice, world.arm, world.reach, task, options);
@@ -226,7 +221,7 @@ TEST(PrefixEscalation, LimitsHoldForBothRunsTogether) {
     // A limit at or below the first run's never starts over.
     options.search.max_expansions = kAfter;
     EXPECT_FALSE(planOnLattice(world.lattice, world.arm, world.reach, task, options).escalated);
-  }
+  });
 }
 
 TEST(PrefixEscalation, OnlyWhereAWiderPrefixExists) {

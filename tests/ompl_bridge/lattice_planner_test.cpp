@@ -207,6 +207,24 @@ TEST_F(LatticePlannerTest, AnyValidityCheckerWorks) {
   EXPECT_TRUE(around.check());
 }
 
+std::vector<double> unitsToRadians(const std::vector<int>& v, int units) {
+  std::vector<double> q;
+  for (int x : v) q.push_back(x * 2 * M_PI / units);
+  return q;
+}
+
+/// The lattice layer's plan of a cfg task at 64 units, starting over after `after`.
+LatticePlan planAt64Units(const std::shared_ptr<const mujoco::Scene>& scene,
+                          const std::vector<int>& start, const std::vector<int>& goal,
+                          std::uint64_t after) {
+  const Lattice lattice(64, scene->jointRanges());
+  const auto checker = mujoco::makeArmChecker(scene);
+  LatticePlannerOptions options;
+  options.escalation.after = after;
+  return planOnLattice(lattice, *checker, scene->reach(), {start, ConfigurationGoal{goal}},
+                       options);
+}
+
 // A hard 4-link task at 64 units: the search starts over with the prefix over three joints
 // and finds the optimum it finds from the start with that prefix, as the lattice layer does
 // (the same counts), in fewer expansions than with two joints throughout.
@@ -214,13 +232,8 @@ TEST_F(LatticePlannerTest, StartsOverWithAWiderPrefixOnFourLinks) {
   const auto scene =
       mujoco::Scene::load(mujoco::SceneSource::fromFile(scenePath("arm4_experiment.xml")));
   const auto si = makeSpaceInformation(scene);
-  const double step = 2 * M_PI / 64;
   const std::vector<int> start{-26, -8, -15, -6}, goal{-2, 1, 4, -3};
-  auto radians = [step](const std::vector<int>& v) {
-    std::vector<double> q;
-    for (int x : v) q.push_back(x * step);
-    return q;
-  };
+  auto radians = [](const std::vector<int>& v) { return unitsToRadians(v, 64); };
   auto solve = [&](std::uint64_t after) {
     auto ss = cfgSetup(si, radians(start), radians(goal));
     planner_->setUnits(64);
@@ -235,12 +248,7 @@ TEST_F(LatticePlannerTest, StartsOverWithAWiderPrefixOnFourLinks) {
   EXPECT_EQ(cost, never_cost);
   EXPECT_LT(stats.expansions, never.expansions);
 
-  const Lattice lattice(64, scene->jointRanges());
-  const auto checker = mujoco::makeArmChecker(scene);
-  LatticePlannerOptions options;
-  options.escalation.after = 200;
-  const LatticePlan core =
-      planOnLattice(lattice, *checker, scene->reach(), {start, ConfigurationGoal{goal}}, options);
+  const LatticePlan core = planAt64Units(scene, start, goal, 200);
   ASSERT_EQ(core.search.status, SearchStatus::kSolved);
   EXPECT_TRUE(core.escalated);
   EXPECT_EQ(core.search.cost, cost);
@@ -255,13 +263,8 @@ TEST_F(LatticePlannerTest, StartsOverFromBothEnds) {
   const auto scene =
       mujoco::Scene::load(mujoco::SceneSource::fromFile(scenePath("arm4_experiment.xml")));
   const auto si = makeSpaceInformation(scene);
-  const double step = 2 * M_PI / 64;
   const std::vector<int> start{17, 12, 20, -3}, goal{11, -29, 3, -12};
-  auto radians = [step](const std::vector<int>& v) {
-    std::vector<double> q;
-    for (int x : v) q.push_back(x * step);
-    return q;
-  };
+  auto radians = [](const std::vector<int>& v) { return unitsToRadians(v, 64); };
   auto solve = [&](bool both_ways) {
     auto ss = cfgSetup(si, radians(start), radians(goal));
     planner_->setUnits(64);
@@ -280,12 +283,7 @@ TEST_F(LatticePlannerTest, StartsOverFromBothEnds) {
   EXPECT_TRUE(planner_->foundBackward()) << "the task no longer tests the backward way";
   EXPECT_EQ(both, one_way);
 
-  const Lattice lattice(64, scene->jointRanges());
-  const auto checker = mujoco::makeArmChecker(scene);
-  LatticePlannerOptions options;
-  options.escalation.after = 200;
-  const LatticePlan core =
-      planOnLattice(lattice, *checker, scene->reach(), {start, ConfigurationGoal{goal}}, options);
+  const LatticePlan core = planAt64Units(scene, start, goal, 200);
   ASSERT_EQ(core.search.status, SearchStatus::kSolved);
   EXPECT_TRUE(core.backward);
   EXPECT_EQ(core.search.cost, both);
