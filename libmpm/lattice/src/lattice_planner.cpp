@@ -26,10 +26,6 @@ void requireOnLattice(const Lattice& lattice, const LatticeConfig& config, const
   }
 }
 
-}  // namespace
-
-namespace {
-
 void addRun(SearchStats& total, const SearchStats& run) {
   total.expansions += run.expansions;
   total.generated += run.generated;
