@@ -4,7 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 
 #include "run_command.h"
 
@@ -40,6 +43,35 @@ TEST(PlanCommand, JsonHasTheDocumentedShape) {
 
 // WA* paths are shortcut unless --no-shortcut; A* paths never are. The shortcut's statistics
 // sit in stats.shortcut (null when there was none), the search's fields stay the search's.
+// A 4-link task at 64 units that the search from the goal answers once the search starts
+// over (the OMPL planner's test uses the same task): --one-way keeps it forward, at the
+// same cost, and the JSON says which way answered.
+TEST(PlanCommand, OneWayStartsOverForwardOnly) {
+  auto radians = [](std::initializer_list<int> v) {
+    std::ostringstream out;
+    out.precision(17);
+    for (int x : v) out << (out.tellp() > 0 ? "," : "") << x * 2 * M_PI / 64;
+    return out.str();
+  };
+  const std::string task = "plan --scene " + kScenes + "/arm4_experiment.xml --units 64 " +
+                           "--escalate-after 200 --json --start " + radians({17, 12, 20, -3}) +
+                           " --goal " + radians({11, -29, 3, -12});
+  const auto both = runMpm(task);
+  const auto one = runMpm(task + " --one-way");
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const auto b = nlohmann::json::parse(both.out), o = nlohmann::json::parse(one.out);
+  EXPECT_TRUE(b["stats"]["escalated"]);
+  EXPECT_TRUE(o["stats"]["escalated"]);
+  EXPECT_TRUE(b["stats"]["backward"]);
+  EXPECT_FALSE(o["stats"]["backward"]);
+  EXPECT_TRUE(b["request"]["both_ways"]);
+  EXPECT_FALSE(o["request"]["both_ways"]);
+  EXPECT_EQ(b["cost"], o["cost"]);
+  EXPECT_EQ(b["path_units"].front(), o["path_units"].front());
+  EXPECT_EQ(b["path_units"].back(), o["path_units"].back());
+}
+
 TEST(PlanCommand, WeightedAStarPathsAreShortcut) {
   const std::string wastar = "plan " + kFirstMap + " " + kTask + " --checks-per-step 1 --json";
   const auto a = runMpm(wastar + " --planner wastar");
