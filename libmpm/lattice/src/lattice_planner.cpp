@@ -49,7 +49,6 @@ SearchResult searchBothWays(const SearchDirection& forward, const SearchDirectio
   };
   Way ways[2] = {{ResumableSearch(forward.searched, forward.start, options), {}, false},
                  {ResumableSearch(backward.searched, backward.start, options), {}, false}};
-  std::uint64_t spent = 0;  // both ways' expansions
   while (true) {
     // The way whose bound is higher, unless the other has had fewer than 1 / fair_share of
     // the turns (expansions) so far; ties (and the very first turns) alternate, forward first.
@@ -73,6 +72,7 @@ SearchResult searchBothWays(const SearchDirection& forward, const SearchDirectio
     }
     Way& way = ways[next];
     way.started = true;
+    const std::uint64_t spent = e0 + e1;  // both ways' expansions so far
     const std::uint64_t turn = std::min(escalation.turn, budget - spent);
     // The memory limit holds for both ways together: this turn may use what the other
     // does not hold.
@@ -81,9 +81,8 @@ SearchResult searchBothWays(const SearchDirection& forward, const SearchDirectio
         options.max_memory_bytes > other ? options.max_memory_bytes - other : 0;
     const std::uint64_t before = way.last.stats.expansions;
     way.last = way.search.run(before + turn, memory);
-    spent += way.last.stats.expansions - before;
     const bool turn_over = way.last.status == SearchStatus::kExpansionLimit;
-    if (turn_over && spent < budget) continue;
+    if (turn_over && spent + (way.last.stats.expansions - before) < budget) continue;
 
     SearchResult result = way.last;
     const SearchStats own = result.stats;

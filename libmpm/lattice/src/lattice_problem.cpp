@@ -70,10 +70,7 @@ bool LatticeProblem::widenPrefixHeuristic(std::size_t max_cells) {
 }
 
 bool LatticeProblem::sharePrefixChecks(LatticeProblem& other) {
-  if (!prefix_ || !other.prefix_ || &other.lattice_ != &lattice_ || &other.checker_ != &checker_ ||
-      other.prefix_->joints() != prefix_->joints()) {
-    return false;
-  }
+  if (!prefix_ || !other.prefix_ || !prefix_->canShareChecks(*other.prefix_)) return false;
   prefix_->shareChecks(*other.prefix_);
   return true;
 }
@@ -115,7 +112,6 @@ bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action,
     const unsigned end_status = vertices_[end].status;
     const int joint = Lattice::actionJoint(action);
     const double delta = lattice_.delta();
-    const double step = delta * Lattice::actionSign(action);
     const int c = options_.checks_per_step;
     // Conservative advancement: the checker may certify that the moving joint can turn some
     // way from the start (free: it was reached by a free move, or is the start) without a
@@ -149,7 +145,7 @@ bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action,
       // round, and the move and its reverse sample the very same angles, bit for bit, so
       // that recording the answer for both (below) is exact, and so is a path found by a
       // search from the goal (isReversible).
-      const bool up = step > 0.0;
+      const bool up = Lattice::actionSign(action) > 0;
       const int* low = up ? config : scratch2_.data();
       for (std::size_t i = 0; i < dof; ++i) q_[i] = lattice_.toRadians(i, low[i]);
       const double base = q_[joint];
@@ -157,8 +153,8 @@ bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action,
       while (top * 2 < c) top *= 2;
       for (int stride = top; stride >= 1 && free; stride /= 2) {
         for (int t = stride; t < c && free; t += 2 * stride) {
-          const int from_low = up ? t : c - t;  // the sample's place from the lower end
           if (delta * static_cast<double>(t) / c < certified) continue;
+          const int from_low = up ? t : c - t;  // the sample's place from the lower end
           q_[joint] = base + delta * static_cast<double>(from_low) / c;
           free = checkConfiguration(q_.data());
         }

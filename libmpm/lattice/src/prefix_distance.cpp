@@ -40,7 +40,7 @@ PrefixDistance::~PrefixDistance() {
 
 void PrefixDistance::shareChecks(PrefixDistance& other) {
   if (&other == this) return;
-  if (&other.lattice_ != &lattice_ || &other.checker_ != &checker_ || other.joints_ != joints_) {
+  if (!canShareChecks(other)) {
     throw std::invalid_argument(
         "PrefixDistance::shareChecks: the two cover different lattices, checkers or joints");
   }

@@ -30,14 +30,14 @@ namespace mpm {
 /// Where the problem allows it (LatticeProblem::isReversible), the second run also searches
 /// from the goal back to the start, in turns with the forward search on the same thread.
 /// Why: a hard task is usually hard one way only. Of the 100 `arm4_cfg` tasks, A* in 10 s
-/// solved 87 forward, 90 backward and 94 either way (PERFORMANCE.md): the search from the end
-/// inside a cul-de-sac climbs out of it, the one from outside fills it. Both searches bound
-/// the same optimal cost from below by the f value they have closed (ResumableSearch::
-/// lastF), so the next turn goes to the one whose bound is higher (nearer the end), the other
-/// getting at least one turn in `fair_share` so that a bound stuck on a plateau cannot starve
-/// it. WA*'s f bounds nothing: with w > 1 the two take turns alike. The first to end gives
-/// the answer: costs are the same either way at w = 1 (optimal), within w of the optimum
-/// with w > 1; paths may differ.
+/// solved 91 forward, 92 backward and 94 either way (730bbea; PERFORMANCE.md): the search
+/// from the end inside a cul-de-sac climbs out of it, the one from outside fills it. Both
+/// searches bound the same optimal cost from below by the f value they have closed
+/// (ResumableSearch::lastF), so the next turn goes to the one whose bound is higher (nearer
+/// the end), the other getting at least one turn in `fair_share` so that a bound stuck on a
+/// plateau cannot starve it. WA*'s f bounds nothing: with w > 1 the two take turns alike.
+/// The first to end gives the answer: costs are the same either way at w = 1 (optimal),
+/// within w of the optimum with w > 1; paths may differ.
 struct PrefixEscalation {
   std::uint64_t after = std::uint64_t{1} << 18;  ///< 0: never start over
   std::size_t cells = std::size_t{1} << 25;      ///< 3 joints at 256 units (16.9 M cells)

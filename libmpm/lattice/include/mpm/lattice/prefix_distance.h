@@ -48,6 +48,10 @@ class PrefixDistance {
   /// destroyed. Throws std::invalid_argument unless both cover the same joints of the same
   /// lattice with the same checker (the same cells, the same verdicts).
   void shareChecks(PrefixDistance& other);
+  /// Whether shareChecks(other) is allowed: the same joints of the same lattice, checker.
+  bool canShareChecks(const PrefixDistance& other) const {
+    return &other.lattice_ == &lattice_ && &other.checker_ == &checker_ && other.joints_ == joints_;
+  }
 
   /// At least how many moves of the first joints() joints every collision-free path from
   /// `config` (dof() values, only the first joints() read) to the goal makes;
