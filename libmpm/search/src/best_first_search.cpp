@@ -21,8 +21,8 @@
 //     (problems with a key bound up to 2^28, in the pages reached) or 16..32 bytes of hash
 //     slots (load <= 1/2): about 28 bytes dense, 40..56 hashed.
 //   - per open-list entry: 32 bytes (f, g, seq, state, parent) in the heap, up to 64 after a
-//     doubling; 24 (seq, state, parent, link) in the buckets, plus 264 bytes per f value and
-//     per run of 64 g values open at once (bucket_queue.h).
+//     doubling; 16 (parent, link, the state below) in the buckets, plus 264 bytes per f value
+//     and 520 per run of 64 g values open at once (bucket_queue.h).
 // Eager keeps about one entry per open state (plus one per improvement of g); lazy up to one
 // per generated edge, its price for checking far fewer edges.
 
@@ -252,6 +252,10 @@ class ResumableSearch::Search {
   bool expand(std::uint32_t state) {
     const StateKey key = table_[state].key;
     const double g = table_[state].g;
+    // The node popped next, unless a successor takes its place (one time in five on a
+    // 4-link lattice), is loaded meanwhile: the nodes there far outgrow the cache, and the
+    // pop waited for its node (perf: 8 % of a long 4-link search on that one load).
+    if (!open_.empty()) table_.prefetchNode(open_.topState());
     successors_.clear();
     problem_.successors(key, successors_);
     if (successors_.size() > StateTable::kMaxRecords - table_.size()) return false;

@@ -14,9 +14,9 @@
 // stays exactly the heap's whatever the mix.
 //
 // Layout: one Bucket per f value. A non-empty bucket holds a Directory of the g values in
-// runs of 64, and each run with an entry a Block: 64 stack heads and a bitmap of the
-// non-empty ones, so the next-largest g is two bit scans away. Items are pooled and linked
-// through `next`. Emptied blocks and directories go to spare lists, so the memory follows
+// runs of 64, and each run with an entry a Block: 64 stack heads, their states, and a bitmap
+// of the non-empty ones, so the next-largest g is two bit scans away. Items are pooled and
+// linked through `next`. Emptied blocks and directories go to spare lists, so the memory follows
 // the (f, g) runs open at once, not all the search meets. The item pool grows in chunks
 // (ChunkedVector), never by doubling: a 4-link A* search holding 20 M open entries would
 // otherwise copy 480 MB at once, and the search, which must predict such a stall against
@@ -97,20 +97,21 @@ class BucketQueue {
     Block& block = *blocks_[directory.runs[run]];
     const std::uint32_t item = takeItem();
     std::uint32_t& head = block.heads[gi % 64];
-    items_[item] = Item{state, parent, head, 0};
+    std::uint32_t& head_state = block.head_states[gi % 64];
+    items_[item] = Item{parent, head, head_state, 0};
     head = item;
+    head_state = state;
     block.nonempty |= g_bit;
     bucket.top_g = std::max(bucket.top_g, gi);
     ++bucket.count;
     ++size_;
   }
 
-  /// The entry that pops first. Precondition: !empty().
+  /// The entry that pops first, but for its parent. Precondition: !empty().
   Front front() const {
     const Bucket& bucket = buckets_[min_f_];
     const Block& block = *blocks_[directories_[bucket.directory].runs[bucket.top_g / 64]];
-    const Item& item = items_[block.heads[bucket.top_g % 64]];
-    return Front{min_f_, bucket.top_g, item.state, item.parent};
+    return Front{min_f_, bucket.top_g, block.head_states[bucket.top_g % 64], kNone};
   }
 
   /// Removes and returns the entry that pops first. Precondition: !empty().
@@ -121,14 +122,21 @@ class BucketQueue {
     const std::uint32_t run = g / 64;
     Block& block = *blocks_[directory.runs[run]];
     std::uint32_t& head = block.heads[g % 64];
+    std::uint32_t& head_state = block.head_states[g % 64];
     const std::uint32_t index = head;
     const Item item = items_[index];
-    const Front front{min_f_, g, item.state, item.parent};
+    const Front front{min_f_, g, head_state, item.parent};
     giveItem(index);
     head = item.next;
+    head_state = item.below_state;
     --size_;
     --bucket.count;
-    if (item.next != kNone) return front;  // the stack, and so the bucket's top, remain
+    if (item.next != kNone) {
+      // The stack, and so the bucket's top, remain: the item below is popped next unless
+      // something is pushed above it first.
+      items_.prefetch(item.next);
+      return front;
+    }
     // The stack emptied: g was the bucket's largest, so every other entry has a smaller g.
     block.nonempty &= ~(std::uint64_t{1} << (g % 64));
     if (block.nonempty == 0) {
@@ -143,7 +151,9 @@ class BucketQueue {
       return front;
     }
     const std::uint32_t top_run = highestBit(directory.nonempty);
-    bucket.top_g = top_run * 64 + highestBit(blocks_[directory.runs[top_run]]->nonempty);
+    const Block& top = *blocks_[directory.runs[top_run]];
+    bucket.top_g = top_run * 64 + highestBit(top.nonempty);
+    items_.prefetch(top.heads[bucket.top_g % 64]);
     return front;
   }
 
@@ -152,17 +162,23 @@ class BucketQueue {
   static constexpr std::uint32_t kRuns = kGValues / 64;
   static_assert(kRuns <= 64, "a directory's runs are one 64-bit mask");
 
+  // A stack's top state sits in its block (head_states), and each item holds the state of
+  // the one below it: front() then reads no item, and a pop only its own, which the pop
+  // before asked the cache for. An item, one of millions in a pool, was otherwise a cache
+  // miss at nearly every pop, and the popped node another behind it (perf: together a sixth
+  // of a long 4-link search); the search now asks for the next node while it expands.
   struct Item {
-    std::uint32_t state;
     std::uint32_t parent;
-    std::uint32_t next;  ///< the item below in its stack, or the next free one
+    std::uint32_t next;         ///< the item below in its stack, or the next free one
+    std::uint32_t below_state;  ///< the state of the item below (any value if none)
     std::uint32_t unused;
   };
   static_assert(sizeof(Item) == 16, "a power of two: ChunkedVector indexes by a shift");
   struct Block {
     Block() { std::fill(std::begin(heads), std::end(heads), kNone); }
     std::uint32_t heads[64];
-    std::uint64_t nonempty = 0;  ///< bit i: the stack of g = 64 run + i has an entry
+    std::uint32_t head_states[64];  ///< the state of each stack's top item
+    std::uint64_t nonempty = 0;     ///< bit i: the stack of g = 64 run + i has an entry
   };
   struct Directory {
     Directory() { std::fill(std::begin(runs), std::end(runs), kNone); }

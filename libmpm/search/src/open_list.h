@@ -78,8 +78,11 @@ class OpenList {
                                  : 0;
     return heap + buckets_.growthBytes(extra);
   }
-  /// Precondition: !empty().
+  /// The entry that pops first, but for its parent if it waits in the buckets (kNoNode
+  /// there: they keep it where only a pop reads it). Precondition: !empty().
   OpenEntry top() const { return has_front_ ? front_ : backTop(); }
+  /// The state that pops first. Precondition: !empty().
+  std::uint32_t topState() const { return top().state; }
 
   void push(const OpenEntry& entry) {
     if (has_front_) {

@@ -86,6 +86,9 @@ class StateTable {
     }
   }
 
+  /// Starts loading node `n` (an index findOrInsert returned) into the cache.
+  void prefetchNode(std::uint32_t n) const { __builtin_prefetch(&(*this)[n]); }
+
   SearchNode& operator[](std::uint32_t n) { return by_index_ ? nodes_[n] : keys_[n]; }
   const SearchNode& operator[](std::uint32_t n) const { return by_index_ ? nodes_[n] : keys_[n]; }
 

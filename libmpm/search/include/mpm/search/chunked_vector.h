@@ -78,6 +78,8 @@ class ChunkedVector {
 
   T& operator[](std::size_t i) { return chunks_[i / kChunk].get()[i % kChunk]; }
   const T& operator[](std::size_t i) const { return chunks_[i / kChunk].get()[i % kChunk]; }
+  /// Starts loading record `i` into the cache. Precondition: i < size().
+  void prefetch(std::size_t i) const { __builtin_prefetch(&(*this)[i]); }
 
   std::size_t size() const { return size_; }
 
