@@ -308,6 +308,7 @@ struct PlanarArmChecker::Pose {
   double anchor_horizon = -1.0;
   std::vector<double> anchor_d;
   std::vector<char> anchor_far;
+  std::size_t anchor_failed = 0;  // the pair that last kept the anchor from certifying
 };
 
 // An upper bound on the planar distance between joint `joint`'s axis and any point of
@@ -1063,7 +1064,7 @@ void PlanarArmChecker::jointClearance(const double* q, double horizon, double* r
   std::copy(radians, radians + n, pose.last_radians.begin());
 }
 
-bool PlanarArmChecker::anchorCertifies(const double* q, double horizon) const {
+bool PlanarArmChecker::anchorCertifies(const double* q, double horizon) {
   // A joint turned by theta moves no point of a geom farther than reach x theta, so each
   // pair's distance at q is at least its distance at the anchor less the sum over joints of
   // reach x |q - anchor|; the pair then lets every joint turn past the horizon if that is
@@ -1071,15 +1072,15 @@ bool PlanarArmChecker::anchorCertifies(const double* q, double horizon) const {
   // another, so many of its queries are a step or two from the last computed one (half of
   // a 4-link A* search's were answered so, a twentieth of a WA* w = 5 search's), and away
   // from the obstacles this answers them for a loop over the pairs instead of distances.
-  const Pose& pose = *pose_;
+  Pose& pose = *pose_;
   if (pose.anchor_q.empty() || !(pose.anchor_horizon == horizon)) return false;
   const std::size_t n = dof();
   std::array<double, 32> moved{};  // at most 32 joints (Model::build)
   for (std::size_t j = 0; j < n; ++j) moved[j] = std::abs(q[j] - pose.anchor_q[j]);
   const std::vector<Model::Pair>& pairs = model_->pairs;
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
+  const auto holds = [&](std::size_t k) {
     const Model::Pair& p = pairs[k];
-    if (p.joints == 0) continue;  // nothing moves it: constant_clear_ has its answer
+    if (p.joints == 0) return true;  // nothing moves it: constant_clear_ has its answer
     double shift = 0.0;
     for (std::size_t j = 0; j < n; ++j) shift += moved[j] * p.reach[j];
     const double enough = horizon * p.max_reach;
@@ -1087,8 +1088,17 @@ bool PlanarArmChecker::anchorCertifies(const double* q, double horizon) const {
       // The centres were this far apart: the geoms, within their bounding spheres, at least
       // that less the radii, the band and the shift.
       const double apart = enough + p.tol.band + p.rbound_sum + shift;
-      if (pose.anchor_d[k] < apart * apart) return false;
-    } else if (!(pose.anchor_d[k] - shift >= enough)) {
+      return pose.anchor_d[k] >= apart * apart;
+    }
+    return pose.anchor_d[k] - shift >= enough;
+  };
+  // The pair that failed last is tried first: a failure is usually the same near pair
+  // again, and then costs one pair instead of a walk to it (the answer is the same).
+  const std::size_t first = pose.anchor_failed < pairs.size() ? pose.anchor_failed : 0;
+  if (!holds(first)) return false;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (k != first && !holds(k)) {
+      pose.anchor_failed = k;
       return false;
     }
   }

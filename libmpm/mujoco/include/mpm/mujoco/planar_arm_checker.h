@@ -116,7 +116,7 @@ class PlanarArmChecker : public ArmChecker {
   CollisionChecker& fallback();  // counts the call, makes the checker when first needed
   // jointClearance(): whether the last computed query (the anchor) alone shows that every
   // joint may turn past `horizon` at q; the query computed, which becomes the anchor.
-  bool anchorCertifies(const double* q, double horizon) const;
+  bool anchorCertifies(const double* q, double horizon);
   void computeJointClearance(const double* q, double horizon, double* radians);
 
   std::shared_ptr<const Scene> scene_;
