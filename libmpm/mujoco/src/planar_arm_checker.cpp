@@ -1126,15 +1126,21 @@ void PlanarArmChecker::computeJointClearance(const double* q, double horizon, do
   std::fill(radians, radians + n, kInfinity);
   bool clear = constant_clear_;
   std::uint32_t capped = 0;  // joints some far pair limits to (at least) the horizon
+  // In locals: the char stores to anchor_far may alias anything, and made the compiler
+  // reload every vector's data pointer at each pair (perf: a third of this function).
+  const Pose::Placed* placed = pose.geoms.data();
+  const double* far2 = pose.far2.data();
+  double* anchor_d = pose.anchor_d.data();
+  char* anchor_far = pose.anchor_far.data();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const Model::Pair& p = pairs[k];
     // A pair this far apart (by its bounding spheres) lets every joint turn past the
     // horizon: how much farther does not matter.
-    const double centres2 = norm2(pose.geoms[p.a].center - pose.geoms[p.b].center);
-    if (centres2 >= pose.far2[k]) {
+    const double centres2 = norm2(placed[p.a].center - placed[p.b].center);
+    if (centres2 >= far2[k]) {
       capped |= p.joints;
-      pose.anchor_far[k] = 1;
-      pose.anchor_d[k] = centres2;
+      anchor_far[k] = 1;
+      anchor_d[k] = centres2;
       continue;
     }
     const double enough = horizon * p.max_reach + p.tol.band;
@@ -1144,8 +1150,8 @@ void PlanarArmChecker::computeJointClearance(const double* q, double horizon, do
       clear = false;
       break;
     }
-    pose.anchor_far[k] = 0;
-    pose.anchor_d[k] = d;
+    anchor_far[k] = 0;
+    anchor_d[k] = d;
     for (std::size_t j = 0; j < n; ++j) {
       if (p.inv_reach[j] > 0.0) radians[j] = std::min(radians[j], d * p.inv_reach[j]);
     }
