@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -94,6 +97,82 @@ TEST(PrefixDistance, WalledOffFirstLinkEndsTheSearchAtOnce) {
   EXPECT_EQ(b.search.status, SearchStatus::kNoPath);
   EXPECT_EQ(a.search.stats.expansions, 1u);
   EXPECT_GT(b.search.stats.expansions, 1000u);
+}
+
+// The first three joints' distances of a 4-link toy arm by a plain breadth-first search
+// over their lattice (its unit moves: Lattice::applyAction), keyed by the configuration
+// with the last joint at 0; -1 where blocked or unreachable.
+std::map<LatticeConfig, int> prefixBreadthFirst(const Lattice& lattice, ToyArm& arm,
+                                                const LatticeConfig& goal) {
+  const auto cellOf = [](LatticeConfig c) {
+    c[3] = 0;
+    return c;
+  };
+  const auto blocked = [&](const LatticeConfig& c) {
+    std::vector<double> q(4, 0.0);
+    for (std::size_t i = 0; i < 3; ++i) q[i] = lattice.toRadians(i, c[i]);
+    return arm.isPrefixColliding(q.data(), 3);
+  };
+  std::map<LatticeConfig, int> dist;
+  std::deque<LatticeConfig> queue;
+  if (!blocked(cellOf(goal))) {
+    dist[cellOf(goal)] = 0;
+    queue.push_back(cellOf(goal));
+  }
+  while (!queue.empty()) {
+    const LatticeConfig c = queue.front();
+    queue.pop_front();
+    for (int a = 0; a < 6; ++a) {  // the moves of joints 0..2
+      LatticeConfig n = c;
+      if (!lattice.applyAction(n.data(), a) || dist.count(n) || blocked(n)) continue;
+      dist[n] = dist[c] + 1;
+      queue.push_back(n);
+    }
+  }
+  return dist;
+}
+
+// Lazy in any order: whichever cell is asked first (the one the search towards it aims
+// at) and whatever follows, every distance is the breadth-first one.
+TEST(PrefixDistance, EqualsBreadthFirstSearchWhateverTheOrderOfQueries) {
+  std::mt19937 rng(5);
+  const Lattice lattice(12, test::toyJointRanges(4));
+  const std::vector<LatticeConfig> configs = test::allConfigs(lattice);
+  for (int trial = 0; trial < 4; ++trial) {
+    ToyArm arm({0.55, 0.5, 0.5, 0.45}, ToyArm::randomDiscs(rng, 6, 2.0, 0.15, 0.35));
+    const LatticeConfig goal = randomFree(rng, lattice, arm);
+    const std::map<LatticeConfig, int> expected = prefixBreadthFirst(lattice, arm, goal);
+    int reached = 0;
+    for (int order = 0; order < 3; ++order) {
+      std::vector<LatticeConfig> asked = configs;
+      std::shuffle(asked.begin(), asked.end(), rng);
+      PrefixDistance distance(lattice, arm, goal, 3);
+      for (const LatticeConfig& c : asked) {
+        LatticeConfig cell = c;
+        cell[3] = 0;
+        const auto it = expected.find(cell);
+        const int want = it == expected.end() ? PrefixDistance::kUnreachable : it->second;
+        ASSERT_EQ(distance.distance(c.data()), want) << "trial " << trial << " order " << order;
+        reached += it != expected.end();
+      }
+    }
+    EXPECT_GT(reached, 0);
+  }
+}
+
+// The first query aims the search: on an open lattice it checks the cells on the way to
+// the asked one, not every cell nearer the goal (a breadth-first search checks most of
+// the 4624 cells here before it reaches the one asked).
+TEST(PrefixDistance, FirstQueryChecksOnlyCellsOnTheWay) {
+  const Lattice lattice(16, test::toyJointRanges(4));
+  ToyArm arm({0.5, 0.5, 0.5, 0.5}, {});
+  PrefixDistance distance(lattice, arm, {0, 0, 0, 0}, 3);
+  const LatticeConfig far = {-8, 4, -4, 0};  // 8 + 4 + 4 moves, none folding the arm
+  EXPECT_EQ(distance.distance(far.data()), 16);
+  // The cells closed lie on one shortest way (f = 16 throughout, the deepest first), and
+  // each checks at most its six neighbours.
+  EXPECT_LE(distance.prefixChecks(), 6u * 17u);
+  EXPECT_EQ(distance.distance(std::vector<int>{0, 0, 0, 5}.data()), 0) << "the goal's cell";
 }
 
 TEST(PrefixDistance, RejectsMisuse) {

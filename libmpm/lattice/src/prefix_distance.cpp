@@ -30,7 +30,9 @@ PrefixDistance::PrefixDistance(const Lattice& lattice, ArmChecker& checker,
     }
   }
   dist_.assign(cells, kUnseen);
+  closed_.assign((cells + 63) / 64, 0);
   digit_.assign(joints, 0);
+  target_.assign(joints, 0);
   goal_cell_ = cellOf(goal.data());
 }
 
@@ -68,7 +70,16 @@ std::uint32_t PrefixDistance::cellOf(const int* config) const {
   return cell;
 }
 
-void PrefixDistance::discover(std::uint32_t cell, int distance) {
+void PrefixDistance::open(std::uint32_t cell, int f) {
+  const auto at = static_cast<std::size_t>(f);
+  if (at >= buckets_.size()) buckets_.resize(at + 1);
+  std::vector<std::uint32_t>& bucket = buckets_[at];
+  const std::size_t before = bucket.capacity();
+  bucket.push_back(cell);
+  open_slots_ += bucket.capacity() - before;
+}
+
+void PrefixDistance::discover(std::uint32_t cell, int distance, int heuristic) {
   // q_ holds the cell's values: check its links alone (the later joints' values do not
   // matter to them, so they stay 0). The other distance may have checked it already.
   const int known = other_ ? other_->dist_[cell] : kUnseen;
@@ -83,7 +94,7 @@ void PrefixDistance::discover(std::uint32_t cell, int distance) {
     dist_[cell] = kBlocked;
   } else {
     dist_[cell] = distance;
-    queue_.push_back(cell);
+    open(cell, distance + heuristic);
   }
 }
 
@@ -101,20 +112,40 @@ void PrefixDistance::loadCell(std::uint32_t cell) {
   }
 }
 
-void PrefixDistance::expandNext() {
+bool PrefixDistance::expandNext() {
+  std::uint32_t cell;
+  while (true) {
+    while (min_f_ < buckets_.size() && buckets_[min_f_].empty()) {
+      open_slots_ -= buckets_[min_f_].capacity();
+      std::vector<std::uint32_t>().swap(buckets_[min_f_]);
+      ++min_f_;
+    }
+    if (min_f_ == buckets_.size()) return false;
+    cell = buckets_[min_f_].back();
+    buckets_[min_f_].pop_back();
+    // Listed again with a smaller distance, it was closed from that listing.
+    if (!closed(cell)) break;
+  }
+  closed_[cell / 64] |= std::uint64_t{1} << (cell % 64);
   // The lattice's unit moves (Lattice::applyAction) on cell indices: joint i's value is the
   // cell's digit i in the mixed radix of the joints' sizes.
-  const std::uint32_t cell = queue_.front();
-  queue_.pop_front();
   const int next = dist_[cell] + 1;
   loadCell(cell);
+  int h = 0;
+  for (std::size_t i = 0; i < joints_; ++i) h += jointMoves(i, digit_[i]);
   for (std::size_t i = 0; i < joints_; ++i) {
     const std::uint32_t size = size_[i], stride = stride_[i], digit = digit_[i];
     auto visit = [&](std::uint32_t value) {
       const std::uint32_t neighbour = cell + value * stride - digit * stride;
-      if (dist_[neighbour] != kUnseen) return;
-      q_[i] = lattice_.toRadians(i, static_cast<int>(value) + lattice_.minIndex(i));
-      discover(neighbour, next);
+      const int known = dist_[neighbour];
+      const int heuristic = h - jointMoves(i, digit) + jointMoves(i, value);
+      if (known == kUnseen) {
+        q_[i] = lattice_.toRadians(i, static_cast<int>(value) + lattice_.minIndex(i));
+        discover(neighbour, next, heuristic);
+      } else if (next < known) {  // free, open (a closed cell's distance is final)
+        dist_[neighbour] = next;
+        open(neighbour, next + heuristic);
+      }
     };
     if (digit + 1 < size) {
       visit(digit + 1);
@@ -128,18 +159,25 @@ void PrefixDistance::expandNext() {
     }
     q_[i] = lattice_.toRadians(i, static_cast<int>(digit) + lattice_.minIndex(i));
   }
+  return true;
 }
 
 int PrefixDistance::distance(const int* config) {
+  const std::uint32_t cell = cellOf(config);
   if (!started_) {
     started_ = true;
+    loadCell(cell);
+    target_ = digit_;
     loadCell(goal_cell_);
-    discover(goal_cell_, 0);
+    int h = 0;
+    for (std::size_t i = 0; i < joints_; ++i) h += jointMoves(i, digit_[i]);
+    discover(goal_cell_, 0, h);
   }
-  const std::uint32_t cell = cellOf(config);
-  // Breadth first with unit steps: a cell's distance is final when it is discovered.
-  while (dist_[cell] == kUnseen && !queue_.empty()) expandNext();
-  return dist_[cell] >= 0 ? dist_[cell] : kUnreachable;
+  // A* with a consistent heuristic: a cell's distance is final when it is closed. A
+  // blocked cell is known as such once seen.
+  while (!closed(cell) && dist_[cell] != kBlocked && expandNext()) {
+  }
+  return closed(cell) ? dist_[cell] : kUnreachable;
 }
 
 }  // namespace mpm

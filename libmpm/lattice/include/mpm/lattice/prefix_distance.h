@@ -14,15 +14,20 @@
 // reached from gives kUnreachable: no configuration with those first values can reach the
 // goal, which also ends a hopeless search early.
 //
-// Lazy: a breadth-first search from the goal's cell, resumed until the asked cell is
-// reached, so a query near the goal costs a few prefix checks, not the whole small lattice.
-// A hard 4-link task's queries reach most of a three-joint lattice (16.9 M cells at 256
-// units, a second of checks): the distance to the start that a search from the goal needs
-// takes the cells the distance to the goal has checked already, and vice versa (shareChecks).
+// Lazy: an A* search over the small lattice from the goal's cell towards the first asked
+// cell (the search's start), resumed until the asked cell is closed, its distance then
+// final (a reverse resumable A*, as in Silver's cooperative pathfinding, 2005). Its
+// heuristic is the L1 distance to that first cell, so it checks the cells between the
+// goal's and the start's rather than every cell nearer the goal than the start is, which
+// a breadth-first search checked: on a hard 4-link task, most of a three-joint lattice
+// (16.9 M cells at 256 units, about a second) before the search's first expansion. The
+// distances are the same whatever the order of the queries. The distance to the start
+// that a search from the goal needs takes the cells the distance to the goal has checked
+// already, and vice versa (shareChecks).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <limits>
 #include <vector>
 
@@ -62,8 +67,10 @@ class PrefixDistance {
   std::size_t cells() const { return dist_.size(); }
   /// Cells whose prefix was checked so far.
   std::uint64_t prefixChecks() const { return prefix_checks_; }
+  /// O(1): a search limited in memory asks at every expansion.
   std::size_t bytes() const {
-    return dist_.capacity() * sizeof(int) + queue_.size() * sizeof(std::uint32_t);
+    return dist_.capacity() * sizeof(int) + closed_.capacity() * sizeof(std::uint64_t) +
+           buckets_.capacity() * sizeof(buckets_[0]) + open_slots_ * sizeof(std::uint32_t);
   }
 
   /// The most leading joints, at most dof - 1, whose lattice has at most `max_cells`
@@ -76,9 +83,17 @@ class PrefixDistance {
   std::uint32_t cellOf(const int* config) const;
   /// Sets digit_ and q_ to `cell`'s values.
   void loadCell(std::uint32_t cell);
-  /// Checks `cell`, whose values q_ holds, and queues it if free.
-  void discover(std::uint32_t cell, int distance);
-  void expandNext();
+  /// Checks `cell`, whose values q_ holds, and opens it at `distance` if free.
+  void discover(std::uint32_t cell, int distance, int heuristic);
+  /// Closes the open cell of least f; false if none is open.
+  bool expandNext();
+  void open(std::uint32_t cell, int f);
+  bool closed(std::uint32_t cell) const { return (closed_[cell / 64] >> (cell % 64)) & 1u; }
+  /// Joint i's part of the heuristic at digit d: its moves to the target's digit.
+  int jointMoves(std::size_t i, std::uint32_t d) const {
+    const std::uint32_t gap = d > target_[i] ? d - target_[i] : target_[i] - d;
+    return static_cast<int>(wraps_[i] ? std::min(gap, size_[i] - gap) : gap);
+  }
 
   const Lattice& lattice_;
   ArmChecker& checker_;
@@ -88,14 +103,20 @@ class PrefixDistance {
   /// (three divisions were a fifth of a cell's expansion)
   std::vector<std::uint64_t> inverse_;
   std::vector<bool> wraps_;
-  std::vector<int> dist_;  ///< per cell: kUnseen, kBlocked or its distance
-  /// The breadth-first search's frontier, in blocks: never copied as it grows, its
-  /// expanded part freed (a vector kept all the millions of cells a hard task reaches and
-  /// copied them at each doubling).
-  std::deque<std::uint32_t> queue_;
+  /// per cell: kUnseen, kBlocked or its distance so far (final once closed)
+  std::vector<int> dist_;
+  std::vector<std::uint64_t> closed_;  ///< per cell, a bit
+  /// The open cells by f = distance + heuristic, whole numbers: a stack per f (the latest
+  /// first, the deeper), a cell listed again when its distance drops (the older listing
+  /// is closed by then when popped). The heuristic is consistent, so f never falls below
+  /// the least open one (min_f_); emptied stacks are freed.
+  std::vector<std::vector<std::uint32_t>> buckets_;
+  std::size_t min_f_ = 0;
+  std::size_t open_slots_ = 0;  ///< the buckets' capacities summed
   bool started_ = false;
   std::uint32_t goal_cell_ = 0;
-  std::vector<std::uint32_t> digit_;  ///< the expanded cell's values less their minimum
+  std::vector<std::uint32_t> target_;  ///< the first asked cell's digits
+  std::vector<std::uint32_t> digit_;   ///< the expanded cell's values less their minimum
   std::vector<double> q_;
   std::uint64_t prefix_checks_ = 0;
   PrefixDistance* other_ = nullptr;  ///< shareChecks
