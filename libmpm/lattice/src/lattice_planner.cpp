@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -75,10 +76,14 @@ SearchResult searchBothWays(const SearchDirection& forward, const SearchDirectio
     const std::uint64_t spent = e0 + e1;  // both ways' expansions so far
     const std::uint64_t turn = std::min(escalation.turn, budget - spent);
     // The memory limit holds for both ways together: this turn may use what the other
-    // does not hold.
+    // does not hold. No limit stays none: a limited search sizes its containers at every
+    // expansion.
+    constexpr std::uint64_t kNoLimit = std::numeric_limits<std::uint64_t>::max();
     const std::uint64_t other = ways[1 - next].search.bytes();
-    const std::uint64_t memory =
-        options.max_memory_bytes > other ? options.max_memory_bytes - other : 0;
+    const std::uint64_t memory = options.max_memory_bytes == kNoLimit ? kNoLimit
+                                 : options.max_memory_bytes > other
+                                     ? options.max_memory_bytes - other
+                                     : 0;
     const std::uint64_t before = way.last.stats.expansions;
     way.last = way.search.run(before + turn, memory);
     const bool turn_over = way.last.status == SearchStatus::kExpansionLimit;
