@@ -35,7 +35,9 @@ namespace mpm {
 /// searches bound the same optimal cost from below by the f value they have closed
 /// (ResumableSearch::lastF), so the next turn goes to the one whose bound is higher (nearer
 /// the end), the other getting at least one turn in `fair_share` so that a bound stuck on a
-/// plateau cannot starve it. WA*'s f bounds nothing: with w > 1 the two take turns alike.
+/// plateau cannot starve it (16: on `arm4_cfg` the higher bound was the better way so often
+/// that 8 cost more than it saved, see PERFORMANCE.md). WA*'s f bounds nothing: with w > 1
+/// the two take turns alike.
 /// The first to end gives the answer: costs are the same either way at w = 1 (optimal),
 /// within w of the optimum with w > 1; paths may differ.
 struct PrefixEscalation {
@@ -43,7 +45,7 @@ struct PrefixEscalation {
   std::size_t cells = std::size_t{1} << 25;      ///< 3 joints at 256 units (16.9 M cells)
   bool both_directions = true;                   ///< search back from the goal too
   std::uint64_t turn = std::uint64_t{1} << 16;   ///< expansions per turn
-  unsigned fair_share = 8;                       ///< >= 1: see above
+  unsigned fair_share = 16;                      ///< >= 1: see above
 };
 
 struct LatticePlannerOptions {
