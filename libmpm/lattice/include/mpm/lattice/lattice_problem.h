@@ -65,9 +65,8 @@ class LatticeProblem : public SearchProblem {
   /// Whether the problem with start and goal swapped has the same paths, read backwards,
   /// at the same costs: a cfg goal, and a cost model that prices a move alike both ways
   /// (no turn costs, which depend on the previous move). A move's samples are then the
-  /// reverse move's, up to the rounding of their angles (each is stepped from its move's
-  /// start), so a path found backwards passes the forward checks too, barring a contact
-  /// within an ulp of a sample.
+  /// reverse move's, bit for bit (both are stepped up from the move's lower end), so a path
+  /// found backwards passes the forward checks too.
   bool isReversible() const {
     return !keep_action_ && std::holds_alternative<ConfigurationGoal>(goal_);
   }
