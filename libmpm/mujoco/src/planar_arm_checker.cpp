@@ -1047,10 +1047,13 @@ double PlanarArmChecker::distance(const double* q) {
 void PlanarArmChecker::jointClearance(const double* q, double horizon, double* radians) {
   const std::size_t n = dof();
   Pose& pose = *pose_;
-  // The lattice asks once per edge out of a configuration, and those come in a row.
-  if (pose.last_horizon == horizon && !pose.last_q.empty() &&
-      std::memcmp(pose.last_q.data(), q, n * sizeof(double)) == 0) {
-    std::copy(pose.last_radians.begin(), pose.last_radians.end(), radians);
+  // The lattice asks once per edge out of a configuration, and those come in a row. Element
+  // by element, as isPrefixColliding: memcmp and assign() of four doubles were library
+  // calls (perf: memcmp alone 1.3 % of a long 4-link search).
+  bool same = pose.last_horizon == horizon && pose.last_q.size() == n;
+  for (std::size_t j = 0; same && j < n; ++j) same = bitsOf(pose.last_q[j]) == bitsOf(q[j]);
+  if (same) {
+    for (std::size_t j = 0; j < n; ++j) radians[j] = pose.last_radians[j];
     return;
   }
   if (anchorCertifies(q, horizon)) {
@@ -1059,9 +1062,10 @@ void PlanarArmChecker::jointClearance(const double* q, double horizon, double* r
   } else {
     computeJointClearance(q, horizon, radians);
   }
-  pose.last_q.assign(q, q + n);
+  pose.last_q.resize(n);
+  for (std::size_t j = 0; j < n; ++j) pose.last_q[j] = q[j];
   pose.last_horizon = horizon;
-  std::copy(radians, radians + n, pose.last_radians.begin());
+  for (std::size_t j = 0; j < n; ++j) pose.last_radians[j] = radians[j];
 }
 
 bool PlanarArmChecker::anchorCertifies(const double* q, double horizon) {
