@@ -101,7 +101,7 @@ TEST(PrefixDistance, WalledOffFirstLinkEndsTheSearchAtOnce) {
 
 // The first three joints' distances of a 4-link toy arm by a plain breadth-first search
 // over their lattice (its unit moves: Lattice::applyAction), keyed by the configuration
-// with the last joint at 0; -1 where blocked or unreachable.
+// with the last joint at 0; blocked and unreachable cells are absent.
 std::map<LatticeConfig, int> prefixBreadthFirst(const Lattice& lattice, ToyArm& arm,
                                                 const LatticeConfig& goal) {
   const auto cellOf = [](LatticeConfig c) {

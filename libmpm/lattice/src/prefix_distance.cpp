@@ -131,8 +131,7 @@ bool PrefixDistance::expandNext() {
   // cell's digit i in the mixed radix of the joints' sizes.
   const int next = dist_[cell] + 1;
   loadCell(cell);
-  int h = 0;
-  for (std::size_t i = 0; i < joints_; ++i) h += jointMoves(i, digit_[i]);
+  const int h = heuristicAtDigits();
   for (std::size_t i = 0; i < joints_; ++i) {
     const std::uint32_t size = size_[i], stride = stride_[i], digit = digit_[i];
     auto visit = [&](std::uint32_t value) {
@@ -169,9 +168,7 @@ int PrefixDistance::distance(const int* config) {
     loadCell(cell);
     target_ = digit_;
     loadCell(goal_cell_);
-    int h = 0;
-    for (std::size_t i = 0; i < joints_; ++i) h += jointMoves(i, digit_[i]);
-    discover(goal_cell_, 0, h);
+    discover(goal_cell_, 0, heuristicAtDigits());
   }
   // A* with a consistent heuristic: a cell's distance is final when it is closed. A
   // blocked cell is known as such once seen.

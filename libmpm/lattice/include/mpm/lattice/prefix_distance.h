@@ -89,6 +89,12 @@ class PrefixDistance {
   bool expandNext();
   void open(std::uint32_t cell, int f);
   bool closed(std::uint32_t cell) const { return (closed_[cell / 64] >> (cell % 64)) & 1u; }
+  /// The heuristic at digit_: the moves of all joints to the target's digits.
+  int heuristicAtDigits() const {
+    int h = 0;
+    for (std::size_t i = 0; i < joints_; ++i) h += jointMoves(i, digit_[i]);
+    return h;
+  }
   /// Joint i's part of the heuristic at digit d: its moves to the target's digit.
   int jointMoves(std::size_t i, std::uint32_t d) const {
     const std::uint32_t gap = d > target_[i] ? d - target_[i] : target_[i] - d;
