@@ -38,6 +38,7 @@ class RecordingProblem : public SearchProblem {
   std::uint64_t keyBound() const override { return inner_.keyBound(); }
   bool indexesStates() const override { return inner_.indexesStates(); }
   std::uint32_t stateIndex(StateKey state) override { return inner_.stateIndex(state); }
+  StateKey indexedState(std::uint32_t index) override { return inner_.indexedState(index); }
   std::size_t indexedStates() const override { return inner_.indexedStates(); }
   std::size_t memoryBytes() const override;
   std::size_t memoryGrowthBound() const override;

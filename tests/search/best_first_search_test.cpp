@@ -19,6 +19,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -567,6 +568,70 @@ TEST(BestFirstSearchRandom, Deterministic) {
   }
 }
 
+/// Another problem with its states numbered in order of first sight (SearchProblem::
+/// indexesStates): the search then keeps its nodes by those numbers, without keys, and asks
+/// this problem for them.
+class IndexingProblem : public SearchProblem {
+ public:
+  explicit IndexingProblem(SearchProblem& inner) : inner_(inner) {}
+  void successors(StateKey state, std::vector<Successor>& out) override {
+    inner_.successors(state, out);
+    for (Successor& s : out) s.index = stateIndex(s.state);
+  }
+  bool isEdgeValid(StateKey from, StateKey to) override { return inner_.isEdgeValid(from, to); }
+  bool isGoal(StateKey state) override { return inner_.isGoal(state); }
+  double heuristic(StateKey state) override { return inner_.heuristic(state); }
+  bool indexesStates() const override { return true; }
+  std::uint32_t stateIndex(StateKey state) override {
+    const auto [it, inserted] = indices_.emplace(state, static_cast<std::uint32_t>(keys_.size()));
+    if (inserted) keys_.push_back(state);
+    return it->second;
+  }
+  StateKey indexedState(std::uint32_t index) override { return keys_.at(index); }
+  std::size_t indexedStates() const override { return keys_.size(); }
+
+ private:
+  SearchProblem& inner_;
+  std::unordered_map<StateKey, std::uint32_t> indices_;
+  std::vector<StateKey> keys_;
+};
+
+// Nodes by the problem's numbers, without keys, make the very same search as the search's
+// own table of keys: the same path and cost, the same expansions, pushes and edge checks.
+TEST(BestFirstSearchRandom, ByTheProblemsIndicesTheSameSearch) {
+  for (int i = 0; i < 60; ++i) {
+    Instance instance = makeInstance(i);
+    SCOPED_TRACE(instance.description);
+    for (double w : {1.0, 2.0}) {
+      for (bool lazy : {false, true}) {
+        SCOPED_TRACE(std::string(lazy ? "lazy" : "eager") + " w=" + std::to_string(w));
+        const SearchResult keyed = search(*instance.problem, instance.start, w, lazy);
+        IndexingProblem indexing(*instance.problem);
+        SearchOptions options;
+        options.weight = w;
+        options.lazy = lazy;
+        const SearchResult indexed = bestFirstSearch(indexing, instance.start, options);
+        test::expectSameSearch(indexed, keyed);
+        EXPECT_EQ(indexed.stats.max_closed, keyed.stats.max_closed);
+      }
+    }
+  }
+}
+
+// A problem that numbers its states but cannot name the state of a number is misused, and
+// says so instead of searching with wrong keys.
+TEST(BestFirstSearch, IndexingWithoutNamingThrows) {
+  struct Unnamed : IndexingProblem {
+    using IndexingProblem::IndexingProblem;
+    StateKey indexedState(std::uint32_t index) override {
+      return SearchProblem::indexedState(index);
+    }
+  };
+  GridProblem grid({}, {0, 0, 0}, {3, 4, 0});
+  Unnamed unnamed(grid);
+  EXPECT_THROW(bestFirstSearch(unnamed, grid.start(), {}), std::logic_error);
+}
+
 // ---------------------------------------------------------------------------------------
 // Hand-built cases
 
@@ -782,8 +847,8 @@ TEST(BestFirstSearch, InfiniteHeuristicPrunes) {
 }
 
 TEST(BestFirstSearch, HeuristicAskedOncePerPush) {
-  // Nodes do not cache h (24 bytes a state instead of 32): the lazy variant asks it for every
-  // candidate it pushes, once per parent; the eager one for every candidate that would
+  // Nodes do not cache h (16 or 24 bytes a state instead of 24 or 32): the lazy variant asks it for
+  // every candidate it pushes, once per parent; the eager one for every candidate that would
   // improve g, before its edge is checked. With h finite everywhere both counts are exact.
   GridProblem::Config config;
   config.nx = 25;

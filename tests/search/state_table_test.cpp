@@ -56,7 +56,7 @@ TEST(StateTable, MatchesUnorderedMap) {
   }
   EXPECT_EQ(table.size(), reference.size());
   // Capacity-based: at least a node and two slots (load <= 1/2) per state.
-  EXPECT_GE(table.bytes(), table.size() * (sizeof(SearchNode) + 16));
+  EXPECT_GE(table.bytes(), table.size() * (sizeof(KeyedNode) + 16));
 }
 
 /// The directories' pages as the table stores them: 1-KiB blocks in 2-MiB chunks; `blocks`
@@ -87,8 +87,8 @@ TEST(StateTable, DenseMatchesUnorderedMap) {
   // 100,000 draws from 2^18 keys reach all 64 pages of the index; the records take their
   // chunks, and growing never doubles anything.
   const std::size_t pages = kBound / Table::kPageKeys;
-  ChunkedVector<SearchNode> records;
-  for (std::size_t i = 0; i < table.size(); ++i) records.push_back(SearchNode::fresh(0));
+  ChunkedVector<KeyedNode> records;
+  for (std::size_t i = 0; i < table.size(); ++i) records.push_back(KeyedNode::fresh(0));
   EXPECT_EQ(table.bytes(), records.bytes() + pages * (Table::kPageKeys * 4 + sizeof(void*)));
   EXPECT_EQ(table.growthBytes(3), records.growthBytes(3) + 3 * Table::kPageKeys * 4);
 }
@@ -106,7 +106,7 @@ TEST(StateTable, DenseIndexPaysOnlyForThePagesReached) {
   EXPECT_EQ(table.findOrInsert(17, inserted), 17u);
   EXPECT_FALSE(inserted);
   const std::size_t pointers = kBound / Table::kPageKeys * sizeof(void*);
-  const std::size_t records = (1001 * sizeof(SearchNode) + 4095) / 4096 * 4096 + sizeof(void*);
+  const std::size_t records = (1001 * sizeof(KeyedNode) + 4095) / 4096 * 4096 + sizeof(void*);
   EXPECT_EQ(table.bytes(), records + 2 * Table::kPageKeys * 4 + pointers);
 }
 
@@ -133,8 +133,8 @@ TEST(StateTable, DenseIndexCoversA4LinkLattice) {
   // 2^35 / 256 / 512 of them: 2 MiB, not the 1 GiB of one pointer per page.
   std::set<StateKey> pages;
   for (const auto& [key, index] : reference) pages.insert(key / Table::kDirectoryPageKeys);
-  ChunkedVector<SearchNode> records;
-  for (std::size_t i = 0; i < table.size(); ++i) records.push_back(SearchNode::fresh(0));
+  ChunkedVector<KeyedNode> records;
+  for (std::size_t i = 0; i < table.size(); ++i) records.push_back(KeyedNode::fresh(0));
   const std::size_t pointers = kBound / Table::kDirectoryPageKeys / Table::kDirectoryPages;
   const auto blocks = pageBlocks(pages.size());
   EXPECT_EQ(table.bytes(), records.bytes() + blocks.bytes() +
@@ -155,7 +155,7 @@ TEST(StateTable, FreshNodeDefaults) {
   bool inserted = false;
   const std::uint32_t index = table.findOrInsert(std::numeric_limits<StateKey>::max(), inserted);
   EXPECT_TRUE(inserted);
-  const SearchNode& node = table[index];
+  const KeyedNode& node = table[index];
   EXPECT_EQ(node.key, std::numeric_limits<StateKey>::max());
   EXPECT_EQ(node.g, std::numeric_limits<double>::infinity());
   EXPECT_EQ(node.parent, kNoNode);
@@ -189,25 +189,23 @@ TEST(StateTable, PrefetchChangesNothing) {
 
 TEST(StateTable, ByIndexKeepsANodePerProblemIndex) {
   // The problem's indices name the nodes; indices it handed out before the search met them
-  // (an earlier search's, say) get fresh nodes, keyed when first met.
+  // (an earlier search's, say) get fresh nodes. The keys stay the problem's.
   StateTable table(16, 1 << 10, true);
   ASSERT_TRUE(table.byIndex());
   EXPECT_EQ(table.findOrInsert(700, 3), 3u);
   EXPECT_EQ(table.size(), 4u);
-  EXPECT_EQ(table[3].key, 700u);
   EXPECT_EQ(table[3].g, std::numeric_limits<double>::infinity());
   table[3].g = 5.0;
   EXPECT_EQ(table.findOrInsert(700, 3), 3u);
   EXPECT_EQ(table[3].g, 5.0) << "met again: the same node";
   EXPECT_EQ(table.findOrInsert(12, 0), 0u);
-  EXPECT_EQ(table[0].key, 12u);
   EXPECT_EQ(table.size(), 4u);
   EXPECT_EQ(table[1].parent, kNoNode);
   EXPECT_FALSE(table[1].closed());
-  // Its memory is the nodes' (no index of keys), and a growth bound covers every index the
-  // problem may hand out meanwhile.
+  // Its memory is the nodes' (16 bytes each: no key, no index of keys), and a growth bound
+  // covers every index the problem may hand out meanwhile.
   ChunkedVector<SearchNode> nodes;
-  for (int i = 0; i < 4; ++i) nodes.push_back(SearchNode::fresh(0));
+  for (int i = 0; i < 4; ++i) nodes.push_back(SearchNode::fresh());
   EXPECT_EQ(table.bytes(), nodes.bytes());
   EXPECT_EQ(table.growthBytes(8, 4), 0u);
   EXPECT_EQ(table.growthBytes(8, 100000), nodes.growthBytes(100000 - 4));

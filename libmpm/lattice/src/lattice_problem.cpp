@@ -174,7 +174,8 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
   int* config = expanded_config_.data();
   lattice_.decode(state, config);
   expanded_ = state;
-  expanded_vertex_ = kNoVertex;  // looked up by the first isEdgeValid from it, if any
+  // Else looked up by the first isEdgeValid from it, if any.
+  expanded_vertex_ = state == named_key_ ? named_vertex_ : kNoVertex;
   const int none = lattice_.noAction();
   const int prev = keep_action_ ? lattice_.previousAction(state) : none;
   // Written field by field into room made first: a Successor built on the stack and pushed

@@ -17,9 +17,10 @@
 
 // Memory per stored search node (the figure the docs quote), from state_table.h and
 // open_list.h, counted by capacity as the limit and stats.memory_bytes count it:
-//   - per state seen: a 24-byte node (in 2-MiB chunks) plus either 4 bytes of dense index
-//     (problems with a key bound up to 2^28, in the pages reached) or 16..32 bytes of hash
-//     slots (load <= 1/2): about 28 bytes dense, 40..56 hashed.
+//   - per state seen: by the problem's index, a 16-byte node (in 2-MiB chunks); else a
+//     24-byte one (the key too) plus either 4 bytes of dense index (problems with a key
+//     bound up to 2^36, in the pages reached) or 16..32 bytes of hash slots (load <= 1/2):
+//     about 28 bytes dense, 40..56 hashed.
 //   - per open-list entry: 32 bytes (f, g, seq, state, parent) in the heap, up to 64 after a
 //     doubling; 16 (parent, link, the state below) in the buckets, plus 264 bytes per f value
 //     and 520 per run of 64 g values open at once (bucket_queue.h).
@@ -105,7 +106,7 @@ class ResumableSearch::Search {
     result.status = status_;
     if (result.status == SearchStatus::kSolved) {
       for (std::uint32_t n = goal_; n != kNoNode; n = table_[n].parent) {
-        result.path.push_back(table_[n].key);
+        result.path.push_back(keyOf(n));
       }
       std::reverse(result.path.begin(), result.path.end());
       result.cost = table_[goal_].g;
@@ -143,7 +144,7 @@ class ResumableSearch::Search {
         if (!closeNext(state)) return SearchStatus::kNoPath;
         // The goal test comes before the limits: a goal reached with exactly the allowed
         // expansions (or memory) is a solution, and a start that is a goal needs none.
-        if (problem_.isGoal(table_[state].key)) {
+        if (problem_.isGoal(keyOf(state))) {
           goal_ = state;
           return SearchStatus::kSolved;
         }
@@ -232,7 +233,9 @@ class ResumableSearch::Search {
       if (options_.lazy) {
         // The candidate's edge is checked only now that it is the best open one. If it is
         // invalid the state stays open: another parent's candidate may still reach it.
-        if (entry.parent != kNoNode && !edgeValid(table_[entry.parent].key, node.key)) continue;
+        if (entry.parent != kNoNode && !edgeValid(keyOf(entry.parent), keyOf(entry.state))) {
+          continue;
+        }
         node.g = entry.g;
         node.parent = entry.parent;
       }
@@ -250,7 +253,7 @@ class ResumableSearch::Search {
 
   /// Generates the successors of the closed `state`; false if the table of states is full.
   bool expand(std::uint32_t state) {
-    const StateKey key = table_[state].key;
+    const StateKey key = keyOf(state);
     const double g = table_[state].g;
     // The node popped next, unless a successor takes its place (one time in five on a
     // 4-link lattice), is loaded meanwhile: the nodes there far outgrow the cache, and the
@@ -293,16 +296,16 @@ class ResumableSearch::Search {
       if (options_.lazy) {
         // Every candidate is kept: a more expensive one is the fallback if a cheaper one's
         // edge turns out invalid, so none can be pruned before its edge is known.
-        const double h = problem_.heuristic(node.key);
+        const double h = problem_.heuristic(successors_[i].state);
         if (h == kInf) continue;  // admissible h = inf: the goal is unreachable from there
         push(OpenEntry{g_new + options_.weight * h, g_new, 0, n, state});
       } else {
         // Improvement is tested before validity: an edge that cannot lower g(succ) would not
         // be pushed whatever its validity, so checking it would only waste a collision check.
         if (!(g_new < node.g)) continue;
-        const double h = problem_.heuristic(node.key);
+        const double h = problem_.heuristic(successors_[i].state);
         if (h == kInf) continue;
-        if (!edgeValid(key, node.key)) continue;
+        if (!edgeValid(key, successors_[i].state)) continue;
         node.g = g_new;
         node.parent = state;
         push(OpenEntry{g_new + options_.weight * h, g_new, 0, n, state});
@@ -328,6 +331,11 @@ class ResumableSearch::Search {
   bool pastDeadline() {
     if (!options_.deadline || deadline_polls_++ % kStopPollInterval != 0) return false;
     return Clock::now() >= *options_.deadline;
+  }
+
+  /// The state of node `n`: by index the problem keeps the keys (SearchProblem::indexedState).
+  StateKey keyOf(std::uint32_t n) {
+    return table_.byIndex() ? problem_.indexedState(n) : table_.key(n);
   }
 
   bool edgeValid(StateKey from, StateKey to) {

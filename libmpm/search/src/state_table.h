@@ -1,20 +1,23 @@
 #pragma once
 // The states a search has seen, as dense node indices in order of first sight.
 //
-// Two ways to number them. By default the search's own KeyTable of search nodes
+// Two ways to number them. By default the search's own KeyTable of keyed nodes
 // (mpm/search/key_table.h) looks each key up. A problem that numbers its states itself
 // (SearchProblem::indexesStates, as the lattice does with its collision cache) hands each
 // successor's index over, and the nodes then sit in an array by that index: one look-up
-// of a key per successor instead of two, the problem's and the search's.
+// of a key per successor instead of two, the problem's and the search's, and no key in the
+// node (the problem names the state of an index, SearchProblem::indexedState).
 //
-// Memory (for the "memory per stored search node" figure): a SearchNode is 24 bytes (key,
-// g, parent, mark), in chunks that never double. A dense table (a lattice of up to 2^36
-// keys) adds 4 bytes of index per key in the pages the search reaches: about 28 bytes per
-// state. A hashed one adds a slot of 8 bytes with the table at most half full, 16 to 32
-// bytes per state: 40 to 56. By the problem's index: 24 bytes per index the problem has
-// handed out, the problem's own table counted apart (SearchProblem::memoryBytes).
+// Memory (for the "memory per stored search node" figure): a SearchNode is 16 bytes (g,
+// parent, mark), a KeyedNode 24 (and the key), in chunks that never double. A dense table
+// (a lattice of up to 2^36 keys) adds 4 bytes of index per key in the pages the search
+// reaches: about 28 bytes per state. A hashed one adds a slot of 8 bytes with the table at
+// most half full, 16 to 32 bytes per state: 40 to 56. By the problem's index: 16 bytes per
+// index the problem has handed out, the problem's own table counted apart
+// (SearchProblem::memoryBytes).
 
 #include <algorithm>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -33,26 +36,30 @@ inline constexpr std::uint32_t kNoNode = std::numeric_limits<std::uint32_t>::max
 inline constexpr std::uint32_t kClosedMark = std::numeric_limits<std::uint32_t>::max();
 
 struct SearchNode {
-  StateKey key;
   /// Best cost from the start found so far through a valid edge (eager) or the final one
   /// (lazy sets it on closing); exact once closed.
   double g;
-  // No cached heuristic: it would make the node 32 bytes, a third more memory per state,
-  // to save one evaluation per push after the first (the lattice's is a table look-up).
+  // No cached heuristic: it would make the node half as large again, to save one
+  // evaluation per push after the first (the lattice's is a table look-up).
   std::uint32_t parent;
   std::uint32_t mark;
 
   bool closed() const { return mark == kClosedMark; }
   /// A state just seen: no cost, no parent, never listed.
-  static SearchNode fresh(StateKey key) {
-    return {key, std::numeric_limits<double>::infinity(), kNoNode, 0};
-  }
+  static SearchNode fresh() { return {std::numeric_limits<double>::infinity(), kNoNode, 0}; }
 };
-static_assert(sizeof(SearchNode) == 24, "the documented memory figures assume 24 bytes");
+static_assert(sizeof(SearchNode) == 16, "the documented memory figures assume 16 bytes");
+
+/// A node of the search's own table, which must keep the key (KeyTable's Record).
+struct KeyedNode : SearchNode {
+  StateKey key;
+  static KeyedNode fresh(StateKey key) { return {SearchNode::fresh(), key}; }
+};
+static_assert(sizeof(KeyedNode) == 24, "the documented memory figures assume 24 bytes");
 
 class StateTable {
  public:
-  using Keys = KeyTable<SearchNode>;
+  using Keys = KeyTable<KeyedNode>;
   static constexpr std::size_t kMaxRecords = Keys::kMaxRecords;
   static_assert(Keys::kNone == kNoNode && kNoStateIndex == kNoNode,
                 "a node index, a table index and a problem's index are one thing");
@@ -64,16 +71,20 @@ class StateTable {
 
   bool byIndex() const { return by_index_; }
 
-  /// The node of `key`, whose problem index is `index` (read only by index), made fresh if
-  /// it is new.
+  /// The node of `key`, whose problem index is `index` (by index, the key is not read), made
+  /// fresh if it is new.
   std::uint32_t findOrInsert(StateKey key, std::uint32_t index) {
     if (!by_index_) return keys_.findOrInsert(key);
     // Indices the search has not met yet (the problem met them first, or in an earlier
-    // search) get nodes too; a node's key is set when the search first meets it.
-    while (nodes_.size() <= index) nodes_.push_back(SearchNode::fresh(kUnmet));
-    SearchNode& node = nodes_[index];
-    if (node.key == kUnmet) node.key = key;
+    // search) get nodes too.
+    while (nodes_.size() <= index) nodes_.push_back(SearchNode::fresh());
     return index;
+  }
+
+  /// The key of node `n`, kept only by key (by index, ask the problem).
+  StateKey key(std::uint32_t n) const {
+    assert(!by_index_);
+    return keys_[n].key;
   }
 
   /// Starts loading the node findOrInsert(key, index) will return (or, by key, the table's
@@ -104,10 +115,6 @@ class StateTable {
   }
 
  private:
-  /// The key of a node whose index the search has not met. No problem that indexes its
-  /// states uses it (the lattice's keys stay far below it).
-  static constexpr StateKey kUnmet = ~StateKey{0};
-
   bool by_index_;
   Keys keys_;
   ChunkedVector<SearchNode> nodes_;

@@ -54,6 +54,13 @@ class LatticeProblem : public SearchProblem {
   std::uint32_t stateIndex(StateKey state) override {
     return vertices_.findOrInsert(lattice_.configurationKey(state));
   }
+  /// The configuration of record `index` (its key keeps no action, as the state's). The
+  /// search asks for the state it is about to expand, so successors() takes the record from
+  /// here instead of looking the configuration up again.
+  StateKey indexedState(std::uint32_t index) override {
+    named_vertex_ = index;
+    return named_key_ = vertices_[index].key;
+  }
   std::size_t indexedStates() const override { return vertices_.size(); }
   /// The vertex and edge cache (its capacity).
   std::size_t memoryBytes() const override;
@@ -148,6 +155,9 @@ class LatticeProblem : public SearchProblem {
   /// pops, not from the one it expanded last, and need not pay the look-up.
   static constexpr std::uint32_t kNoVertex = ~std::uint32_t{0};
   std::uint32_t expanded_vertex_ = kNoVertex;
+  /// The record indexedState() named last, and its key.
+  std::uint32_t named_vertex_ = kNoVertex;
+  StateKey named_key_ = kNoKey;
   StateKey goal_key_ = 0;  ///< a cfg goal's configuration, encoded with no action
   std::vector<int> expanded_config_;
   std::array<StateKey, 32> expanded_successor_{};

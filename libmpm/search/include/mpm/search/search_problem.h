@@ -56,6 +56,10 @@ class SearchProblem {
   virtual bool indexesStates() const { return false; }
   /// The index of `state`; called only if indexesStates().
   virtual std::uint32_t stateIndex(StateKey /*state*/) { return kNoStateIndex; }
+  /// The state whose index is `index` (one that stateIndex() or a Successor gave); called
+  /// only if indexesStates(). The search then keeps no keys of its own: the problem's table
+  /// has them already, and a node without one is a third smaller.
+  virtual StateKey indexedState(std::uint32_t index);
   /// How many indices are taken so far (all below this); if indexesStates(), one expansion
   /// adds at most twice its successors to it, the bound memory limits are predicted with.
   virtual std::size_t indexedStates() const { return 0; }
