@@ -140,15 +140,19 @@ class ResumableSearch::Search {
     while (true) {
       // A state closed by the last call, which stopped before expanding it, comes first.
       std::uint32_t state = pending_;
+      StateKey key;  // asked once: by index each ask is the problem's (indexedState)
       if (state == kNoNode) {
         if (!closeNext(state)) return SearchStatus::kNoPath;
+        key = keyOf(state);
         // The goal test comes before the limits: a goal reached with exactly the allowed
         // expansions (or memory) is a solution, and a start that is a goal needs none.
-        if (problem_.isGoal(keyOf(state))) {
+        if (problem_.isGoal(key)) {
           goal_ = state;
           return SearchStatus::kSolved;
         }
         pending_ = state;
+      } else {
+        key = keyOf(state);
       }
       // Cheap deterministic checks first, the user's callback (typically a clock) last.
       if (stats_.expansions >= options_.max_expansions) return SearchStatus::kExpansionLimit;
@@ -170,7 +174,7 @@ class ResumableSearch::Search {
       if (options_.stop && options_.stop()) return SearchStatus::kTimeout;
       if (pastDeadline()) return SearchStatus::kTimeout;
       if (growth < kTimedGrowthBytes || !options_.deadline) {
-        if (!expand(state)) return SearchStatus::kMemoryLimit;
+        if (!expand(state, key)) return SearchStatus::kMemoryLimit;
         pending_ = kNoNode;
         continue;
       }
@@ -188,7 +192,7 @@ class ResumableSearch::Search {
         return SearchStatus::kTimeout;
       }
       const Parts held_parts = partBytes();
-      if (!expand(state)) return SearchStatus::kMemoryLimit;
+      if (!expand(state, key)) return SearchStatus::kMemoryLimit;
       pending_ = kNoNode;
       calibrate(held_parts, Clock::now() - before);
     }
@@ -251,9 +255,9 @@ class ResumableSearch::Search {
     return false;
   }
 
-  /// Generates the successors of the closed `state`; false if the table of states is full.
-  bool expand(std::uint32_t state) {
-    const StateKey key = keyOf(state);
+  /// Generates the successors of the closed `state`, whose key is `key`; false if the table
+  /// of states is full.
+  bool expand(std::uint32_t state, StateKey key) {
     const double g = table_[state].g;
     // The node popped next, unless a successor takes its place (one time in five on a
     // 4-link lattice), is loaded meanwhile: the nodes there far outgrow the cache, and the
