@@ -1136,17 +1136,23 @@ void PlanarArmChecker::computeJointClearance(const double* q, double horizon, do
   const double* far2 = pose.far2.data();
   double* anchor_d = pose.anchor_d.data();
   char* anchor_far = pose.anchor_far.data();
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const Model::Pair& p = pairs[k];
-    // A pair this far apart (by its bounding spheres) lets every joint turn past the
-    // horizon: how much farther does not matter.
+  // First every pair's centres, without a branch: a pair this far apart (by its bounding
+  // spheres) lets every joint turn past the horizon, how much farther does not matter.
+  // Most pairs are, and which ones is a branch that predictors often guess wrong.
+  const std::size_t count = pairs.size();
+  const Model::Pair* pair = pairs.data();
+  for (std::size_t k = 0; k < count; ++k) {
+    const Model::Pair& p = pair[k];
     const double centres2 = norm2(placed[p.a].center - placed[p.b].center);
-    if (centres2 >= far2[k]) {
-      capped |= p.joints;
-      anchor_far[k] = 1;
-      anchor_d[k] = centres2;
-      continue;
-    }
+    const bool far = centres2 >= far2[k];
+    capped |= far ? p.joints : 0;
+    anchor_far[k] = far;
+    anchor_d[k] = centres2;
+  }
+  // Then the near ones' distances (if a pair is not clear nothing below is used: no anchor).
+  for (std::size_t k = 0; k < count; ++k) {
+    if (anchor_far[k]) continue;
+    const Model::Pair& p = pair[k];
     const double enough = horizon * p.max_reach + p.tol.band;
     // At least the distance (Model::distance's answers never exceed it), less the band.
     const double d = model_->distance(pose, p, enough) - p.tol.band;
@@ -1154,7 +1160,6 @@ void PlanarArmChecker::computeJointClearance(const double* q, double horizon, do
       clear = false;
       break;
     }
-    anchor_far[k] = 0;
     anchor_d[k] = d;
     for (std::size_t j = 0; j < n; ++j) {
       if (p.inv_reach[j] > 0.0) radians[j] = std::min(radians[j], d * p.inv_reach[j]);
