@@ -142,8 +142,7 @@ class ResumableSearch::Search {
       std::uint32_t state = pending_;
       StateKey key;  // asked once: by index each ask is the problem's (indexedState)
       if (state == kNoNode) {
-        if (!closeNext(state)) return SearchStatus::kNoPath;
-        key = keyOf(state);
+        if (!closeNext(state, key)) return SearchStatus::kNoPath;
         // The goal test comes before the limits: a goal reached with exactly the allowed
         // expansions (or memory) is a solution, and a start that is a goal needs none.
         if (problem_.isGoal(key)) {
@@ -228,18 +227,25 @@ class ResumableSearch::Search {
     known = std::max(known, rate);
   }
 
-  /// Pops entries until one closes a state; false once the open list is exhausted.
-  bool closeNext(std::uint32_t& state) {
+  /// Pops entries until one closes a state, which it sets with its key; false once the
+  /// open list is exhausted.
+  bool closeNext(std::uint32_t& state, StateKey& key) {
     while (!open_.empty()) {
       const OpenEntry entry = open_.pop();
       SearchNode& node = table_[entry.state];
       if (node.closed()) continue;  // a stale duplicate: the state was closed through another
-      if (options_.lazy) {
+      if (options_.lazy && entry.parent != kNoNode) {
         // The candidate's edge is checked only now that it is the best open one. If it is
         // invalid the state stays open: another parent's candidate may still reach it.
-        if (entry.parent != kNoNode && !edgeValid(keyOf(entry.parent), keyOf(entry.state))) {
-          continue;
-        }
+        // The state's key is asked last: the problem may keep what it named last for the
+        // expansion (LatticeProblem::indexedState).
+        const StateKey from = keyOf(entry.parent);
+        key = keyOf(entry.state);
+        if (!edgeValid(from, key)) continue;
+      } else {
+        key = keyOf(entry.state);
+      }
+      if (options_.lazy) {
         node.g = entry.g;
         node.parent = entry.parent;
       }
