@@ -31,6 +31,7 @@
 #include "mpm/bridge/end_effector_goal_region.h"
 #include "mpm/bridge/lattice_path_cost.h"
 #include "mpm/bridge/state_space.h"
+#include "mpm/lattice/lattice.h"
 
 namespace mpm::apps {
 namespace {
@@ -125,7 +126,8 @@ int runBench(const std::vector<std::string>& argv) {
   }
   const int runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
   const double memory_mb = args.number("memory-limit", 8192.0, 1.0, 1e9);
-  const int checks = static_cast<int>(args.integer("checks-per-step", 8, 1, 1024));
+  const int checks =
+      static_cast<int>(args.integer("checks-per-step", Lattice::kDefaultChecksPerStep, 1, 1024));
   const auto seed = static_cast<std::uint_fast32_t>(args.integer("seed", 1, 1, 4294967295L));
   const Shard shard = parseShard(args.text("shard"));
   const long first = args.integer("first", -1, 1, 1L << 40);

@@ -13,6 +13,7 @@
 #include "cli/scene_options.h"
 #include "cli/task_files.h"
 #include "commands.h"
+#include "mpm/lattice/lattice.h"
 #include "mpm/mujoco/collision_checker.h"
 #include "mpm/render/cspace.h"
 #include "mpm/render/elementary_solution.h"
@@ -24,7 +25,6 @@ namespace mpm::apps {
 namespace {
 
 constexpr double kSnapWarning = 1e-6;  // radians
-constexpr double kRangeSlack = 1e-9;   // radians, as the lattice allows
 
 const char kUsage[] =
     "usage: mpm cspace [scene options] [--units U] [--checks-per-step C] [--tasks FILE]\n"
@@ -102,7 +102,8 @@ int runCspace(const std::vector<std::string>& argv) {
   }
   if (args.has("path") && args.has("paths"))
     throw cli::UsageError("give --path or --paths, not both");
-  const int checks = static_cast<int>(args.integer("checks-per-step", 8, 1, 1024));
+  const int checks =
+      static_cast<int>(args.integer("checks-per-step", Lattice::kDefaultChecksPerStep, 1, 1024));
   const int cell = static_cast<int>(args.integer("cell", 2, 1, 64));
   cli::requireWritable(out);
 
@@ -127,7 +128,8 @@ int runCspace(const std::vector<std::string>& argv) {
     through[i] = std::clamp(0, lattice.minIndex(i), lattice.maxIndex(i));
   }
   if (auto q = args.numbers("slice")) {
-    if (const std::string problem = cli::jointValuesProblem(*q, scene->jointRanges(), kRangeSlack);
+    if (const std::string problem =
+            cli::jointValuesProblem(*q, scene->jointRanges(), Lattice::kRangeSlack);
         !problem.empty()) {
       throw cli::UsageError("--slice: " + problem);
     }

@@ -149,7 +149,8 @@ int runPlan(const std::vector<std::string>& argv) {
   const PlannerChoice planner = choosePlanner(args);
   const int units = static_cast<int>(args.integer("units", Lattice::kDefaultUnits, 4, 1 << 16));
   if (units % 2 != 0) throw cli::UsageError("--units: " + std::to_string(units) + " is not even");
-  const int checks = static_cast<int>(args.integer("checks-per-step", 8, 1, 1024));
+  const int checks =
+      static_cast<int>(args.integer("checks-per-step", Lattice::kDefaultChecksPerStep, 1, 1024));
   const std::string cost_name = args.text("cost").value_or("unit");
   if (cost_name == "unit" && args.has("smoothness")) {
     throw cli::UsageError("--smoothness applies to --cost smooth only");

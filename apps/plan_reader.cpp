@@ -11,11 +11,10 @@
 #include <stdexcept>
 
 #include "cli/joint_values.h"
+#include "mpm/lattice/lattice.h"
 
 namespace mpm::apps {
 namespace {
-
-constexpr double kRangeSlack = 1e-9;  // radians, as the lattice allows
 
 using Json = nlohmann::json;
 
@@ -150,7 +149,8 @@ void requireFits(const PlanFile& plan, const std::vector<JointRange>& joints,
                              " (give the scene options the plan was made with)");
   }
   for (std::size_t r = 0; r < plan.path.size(); ++r) {
-    if (const std::string problem = cli::jointValuesProblem(plan.path[r], joints, kRangeSlack);
+    if (const std::string problem =
+            cli::jointValuesProblem(plan.path[r], joints, Lattice::kRangeSlack);
         !problem.empty()) {
       throw std::runtime_error(file + ": field 'path[" + std::to_string(r) + "]': " + problem);
     }

@@ -11,6 +11,7 @@
 #include "cli/output_file.h"
 #include "cli/scene_options.h"
 #include "commands.h"
+#include "mpm/lattice/lattice.h"
 #include "mpm/mujoco/collision_checker.h"
 #include "mpm/render/gif_codec.h"
 #include "mpm/render/mujoco_renderer.h"
@@ -26,7 +27,6 @@ namespace {
 constexpr std::size_t kMaxAutoFrames = 100;
 // At most this many pixels in all frames of a GIF together (3 bytes each, held at once).
 constexpr double kMaxGifPixels = 1 << 28;
-constexpr double kRangeSlack = 1e-9;  // radians
 
 const char kUsage[] =
     "usage: mpm render [scene options] [--config a,b,... | --path PLAN.json]\n"
@@ -62,7 +62,8 @@ Format formatOf(const std::string& out) {
 
 std::vector<double> configOption(const cli::Arguments& args, const mujoco::Scene& scene) {
   const std::vector<double> q = *args.numbers("config");
-  if (const std::string problem = cli::jointValuesProblem(q, scene.jointRanges(), kRangeSlack);
+  if (const std::string problem =
+          cli::jointValuesProblem(q, scene.jointRanges(), Lattice::kRangeSlack);
       !problem.empty()) {
     throw cli::UsageError("--config: " + problem);
   }

@@ -8,6 +8,7 @@
 #include "cli/output_file.h"
 #include "cli/scene_options.h"
 #include "commands.h"
+#include "mpm/lattice/lattice.h"
 #include "mpm/mujoco/arm_checker_factory.h"
 #include "mpm/tasks/task_generator.h"
 
@@ -52,7 +53,8 @@ int runTasks(const std::vector<std::string>& argv) {
     throw cli::UsageError("--hardest-of " + std::to_string(options.hardest_of) +
                           " is smaller than --count " + std::to_string(options.count));
   }
-  options.checks_per_step = static_cast<int>(args.integer("checks-per-step", 8, 1, 1024));
+  options.checks_per_step =
+      static_cast<int>(args.integer("checks-per-step", Lattice::kDefaultChecksPerStep, 1, 1024));
   options.tolerance = args.number("goal-tolerance", EndEffectorGoal::kDefaultTolerance, 0.0, 1e3);
   options.search_weight = args.number("search-weight", 1.0, 1.0, 1e9);
   if (options.hardest_of > 0 && options.search_weight != 1.0) {

@@ -63,7 +63,8 @@ int run(const std::vector<std::string>& argv) {
   const int count = static_cast<int>(args.integer("count", 200, 1, 1000000));
   const auto seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1L << 62));
   const int units = static_cast<int>(args.integer("units", Lattice::kDefaultUnits, 4, 1 << 16));
-  const int checks = static_cast<int>(args.integer("checks-per-step", 8, 1, 1024));
+  const int checks =
+      static_cast<int>(args.integer("checks-per-step", Lattice::kDefaultChecksPerStep, 1, 1024));
   const std::string kind = args.text("kind").value_or("cfg");
   const double time_limit = args.number("time-limit", 30.0, 1e-3, 1e6);
   if (kind != "cfg" && kind != "xy") throw cli::UsageError("--kind: expected cfg or xy");

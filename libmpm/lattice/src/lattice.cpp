@@ -8,10 +8,6 @@
 namespace mpm {
 namespace {
 
-// Slack for ranges given in degrees and converted to radians: 180 deg must admit index
-// units/2 even though pi is not exactly representable.
-constexpr double kRangeSlack = 1e-9;
-
 // Bound on |index| of a limited joint: indices and their differences stay far inside int
 // (converting a larger double to int is undefined behaviour), and no real arm comes near.
 constexpr double kMaxIndex = 1 << 30;
@@ -50,8 +46,8 @@ Lattice::Lattice(int units, std::vector<JointRange> joints)
         msg << jointLabel(j, i) << ": invalid range [" << j.lower << ", " << j.upper << "]";
         throw std::invalid_argument(msg.str());
       }
-      const double lo_index = std::ceil(j.lower / delta_ - kRangeSlack);
-      const double hi_index = std::floor(j.upper / delta_ + kRangeSlack);
+      const double lo_index = std::ceil(j.lower / delta_ - Lattice::kRangeSlack);
+      const double hi_index = std::floor(j.upper / delta_ + Lattice::kRangeSlack);
       if (lo_index < -kMaxIndex || hi_index > kMaxIndex) {
         std::ostringstream msg;
         msg << jointLabel(j, i) << ": range [" << j.lower << ", " << j.upper
@@ -148,7 +144,7 @@ int Lattice::nearestIndex(std::size_t i, double radians, double* snap) const {
     return static_cast<int>(m);
   }
   // The range check comes before rounding, so the index below always fits an int.
-  if (radians < j.lower - kRangeSlack || radians > j.upper + kRangeSlack) {
+  if (radians < j.lower - Lattice::kRangeSlack || radians > j.upper + Lattice::kRangeSlack) {
     std::ostringstream msg;
     msg << jointLabel(j, i) << ": value " << radians << " rad is outside its range [" << j.lower
         << ", " << j.upper << "]";

@@ -37,6 +37,13 @@ using LatticeConfig = std::vector<int>;
 class Lattice {
  public:
   static constexpr int kDefaultUnits = 256;
+  /// Configurations checked per unit move unless told otherwise, by every planner: the
+  /// lattice's edges (LatticeProblemOptions) and OMPL's motions (MujocoMotionValidator).
+  static constexpr int kDefaultChecksPerStep = 8;
+  /// Radians of rounding a joint value may lie outside its range: ranges given in degrees
+  /// and converted to radians must admit their ends (180 deg is index units / 2 although
+  /// pi is not exactly representable).
+  static constexpr double kRangeSlack = 1e-9;
 
   /// Throws std::invalid_argument if units < 4 or odd, a range is empty at this resolution
   /// or not finite, or the packed key would not fit into 64 bits.

@@ -23,7 +23,7 @@ namespace mpm {
 struct LatticeProblemOptions {
   /// Configurations checked per unit move: those at fractions t / C, t = 1..C, of it (the
   /// move's start is valid by the time the edge is checked). C = 1 checks the end only.
-  int checks_per_step = 8;
+  int checks_per_step = Lattice::kDefaultChecksPerStep;
   CostModel cost = CostModel::unit();
   /// Bound the cost to go with what the links nearest the base collide with: cfg goals by
   /// PrefixDistance when the checker can check prefixes, xy goals by GoalSetDistance when

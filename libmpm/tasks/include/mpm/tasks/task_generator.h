@@ -28,7 +28,7 @@ struct TaskGeneratorOptions {
   /// (a found path proves a task solvable, an exhausted component proves it is not) much
   /// faster on 4-link lattices, but records neither. hardest_of needs 1.
   double search_weight = 1.0;
-  int checks_per_step = 8;
+  int checks_per_step = Lattice::kDefaultChecksPerStep;
   /// Called after every task drawn that is kept, with (kept, wanted): progress for the app.
   std::function<void(int, int)> progress;
 };
