@@ -1,5 +1,10 @@
 #pragma once
-// One OMPL state borrowed for the length of a scope, freed however the scope ends.
+// Scratch space borrowed for the length of a scope: one OMPL state, or one configuration's
+// joint values, freed however the scope ends.
+
+#include <array>
+#include <cstddef>
+#include <vector>
 
 #include <ompl/base/SpaceInformation.h>
 
@@ -17,6 +22,21 @@ class ScratchState {
  private:
   const ompl::base::SpaceInformation& si_;
   ompl::base::State* state_;
+};
+
+/// Joint values of one configuration: on the stack for the arms of a validity checker's hot
+/// path, which then allocates nothing; on the heap for longer chains.
+class ScratchJoints {
+ public:
+  explicit ScratchJoints(std::size_t dof) {
+    if (dof > kStackJoints) heap_.resize(dof);
+  }
+  double* data() { return heap_.empty() ? stack_.data() : heap_.data(); }
+
+ private:
+  static constexpr std::size_t kStackJoints = 32;
+  std::array<double, kStackJoints> stack_;
+  std::vector<double> heap_;
 };
 
 }  // namespace mpm::bridge

@@ -63,15 +63,25 @@ ob::StateSpacePtr makeStateSpace(const mujoco::Scene& scene) {
 }
 
 ob::SpaceInformationPtr makeSpaceInformation(std::shared_ptr<const mujoco::Scene> scene,
-                                             int checks_per_step, int units) {
+                                             const SpaceOptions& options) {
   if (!scene) throw std::invalid_argument("makeSpaceInformation: no scene");
   auto si = std::make_shared<ob::SpaceInformation>(makeStateSpace(*scene));
-  si->setStateValidityChecker(std::make_shared<MujocoStateValidityChecker>(si, std::move(scene)));
+  si->setStateValidityChecker(
+      std::make_shared<MujocoStateValidityChecker>(si, std::move(scene), options.checker));
   auto validator = std::make_shared<MujocoMotionValidator>(si);
-  validator->setChecksPerStep(checks_per_step, units);
+  validator->setChecksPerStep(options.checks_per_step, options.units);
+  validator->setMotionCheck(options.motion_check);
   si->setMotionValidator(validator);
   si->setup();
   return si;
+}
+
+ob::SpaceInformationPtr makeSpaceInformation(std::shared_ptr<const mujoco::Scene> scene,
+                                             int checks_per_step, int units) {
+  SpaceOptions options;
+  options.checks_per_step = checks_per_step;
+  options.units = units;
+  return makeSpaceInformation(std::move(scene), options);
 }
 
 void requireJointSpace(const ob::StateSpace& space) {

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "mpm/bridge/state_space.h"
+#include "scratch_state.h"
 
 namespace mpm::bridge {
 namespace {
@@ -17,8 +17,9 @@ std::shared_ptr<const mujoco::Scene> requireScene(std::shared_ptr<const mujoco::
 }  // namespace
 
 MujocoStateValidityChecker::MujocoStateValidityChecker(const ompl::base::SpaceInformationPtr& si,
-                                                       std::shared_ptr<const mujoco::Scene> scene)
-    : ompl::base::StateValidityChecker(si), pool_(requireScene(std::move(scene))) {
+                                                       std::shared_ptr<const mujoco::Scene> scene,
+                                                       mujoco::CheckerKind checker)
+    : ompl::base::StateValidityChecker(si), pool_(requireScene(std::move(scene)), checker) {
   requireJointSpace(*si->getStateSpace());
   if (jointRanges(*si->getStateSpace()).size() != pool_.scene().dof()) {
     throw std::invalid_argument("the state space has " +
@@ -29,18 +30,9 @@ MujocoStateValidityChecker::MujocoStateValidityChecker(const ompl::base::SpaceIn
 }
 
 bool MujocoStateValidityChecker::isValid(const ompl::base::State* state) const {
-  // Arms have a handful of joints: a stack buffer keeps the check free of allocations.
-  constexpr std::size_t kStackJoints = 16;
-  double stack[kStackJoints];
-  const std::size_t dof = pool_.scene().dof();
-  std::vector<double> heap;
-  double* q = stack;
-  if (dof > kStackJoints) {
-    heap.resize(dof);
-    q = heap.data();
-  }
-  copyToJoints(*si_->getStateSpace(), state, q);
-  return !pool_.isColliding(q);
+  ScratchJoints q(pool_.scene().dof());
+  copyToJoints(*si_->getStateSpace(), state, q.data());
+  return !pool_.isColliding(q.data());
 }
 
 }  // namespace mpm::bridge

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <random>
 
 #include "bridge_test.h"
 #include "mjcf.h"
@@ -233,6 +234,98 @@ TEST_F(MotionValidatorTest, ValidSegmentCountFactorRefinesTheChecks) {
   si->getStateSpace()->setValidSegmentCountFactor(4);  // what Benchmark's strict check does
   EXPECT_EQ(validator(si).stateCount(s1.get(), s2.get()), 4 * n);
   si->getStateSpace()->setValidSegmentCountFactor(1);
+}
+
+namespace certified {
+
+// Random motions of a scene, checked sampled and certified: the same answers, the same
+// last valid states, and fewer configurations checked when certified (where the checker
+// bounds distances).
+struct Tally {
+  int valid = 0, invalid = 0;
+  std::uint64_t sampled_checks = 0, certified_checks = 0;
+};
+
+Tally compareModes(const std::shared_ptr<const mujoco::Scene>& scene, int motions,
+                   std::uint_fast32_t seed) {
+  SpaceOptions sampled_options, certified_options;
+  sampled_options.motion_check = MotionCheck::kSampled;
+  certified_options.motion_check = MotionCheck::kCertified;
+  const auto sampled = makeSpaceInformation(scene, sampled_options);
+  const auto certified = makeSpaceInformation(scene, certified_options);
+  const ob::StateSpace& space = *sampled->getStateSpace();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), move(-1.5, 1.5);
+  const std::vector<JointRange> joints = jointRanges(space);
+  auto draw = [&] {
+    std::vector<double> q(joints.size());
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      q[j] = joints[j].wraps ? -M_PI + 2 * M_PI * unit(rng)
+                             : joints[j].lower + (joints[j].upper - joints[j].lower) * unit(rng);
+    }
+    return q;
+  };
+  Tally tally;
+  ob::ScopedState<> s1(sampled), s2(sampled), last_s(sampled), last_c(sampled);
+  for (int m = 0; m < motions; ++m) {
+    do {
+      copyFromJoints(space, draw(), s1.get());
+    } while (!sampled->isValid(s1.get()));
+    std::vector<double> q = toJoints(space, s1.get());
+    for (double& v : q) v += move(rng);
+    copyFromJoints(space, q, s2.get());  // wrapped, or clamped into a limited joint's range
+    const bool plain = sampled->checkMotion(s1.get(), s2.get());
+    EXPECT_EQ(certified->checkMotion(s1.get(), s2.get()), plain) << "motion " << m;
+    std::pair<ob::State*, double> lv_s(last_s.get(), -1.0), lv_c(last_c.get(), -1.0);
+    const bool ordered = sampled->getMotionValidator()->checkMotion(s1.get(), s2.get(), lv_s);
+    EXPECT_EQ(certified->getMotionValidator()->checkMotion(s1.get(), s2.get(), lv_c), ordered);
+    EXPECT_EQ(ordered, plain);
+    EXPECT_EQ(lv_c.second, lv_s.second) << "motion " << m;
+    if (!ordered) {
+      EXPECT_EQ(toJoints(space, last_c.get()), toJoints(space, last_s.get())) << "motion " << m;
+    }
+    ++(plain ? tally.valid : tally.invalid);
+  }
+  auto checks = [](const ob::SpaceInformationPtr& si) {
+    return std::static_pointer_cast<MujocoStateValidityChecker>(si->getStateValidityChecker())
+        ->pool()
+        .collisionChecks();
+  };
+  tally.sampled_checks = checks(sampled);
+  tally.certified_checks = checks(certified);
+  return tally;
+}
+
+}  // namespace certified
+
+// Every shipped robot on the shipped maps, and the shipped scenes: certified motions are
+// sampled motions, state for state, and the native checker's certificates save checks.
+TEST_F(MotionValidatorTest, CertifiedEqualsSampledOnEveryShippedScene) {
+  std::vector<mujoco::SceneSource> sources;
+  for (const char* file : {"default.xml", "arm3_experiment.xml", "arm4_experiment.xml"}) {
+    sources.push_back(mujoco::SceneSource::fromFile(scenePath(file)));
+  }
+  for (const char* robot : {"arm2", "arm2_cylinder", "arm3", "arm3_cylinder", "arm3_cylinder_paper",
+                            "arm4", "arm4_cylinder"}) {
+    for (const char* map : {"experiment", "random_boxes", "random_balls", "table"}) {
+      sources.push_back(
+          mujoco::SceneSource::fromParts(scenePath(std::string("robots/") + robot + ".xml"),
+                                         scenePath(std::string("maps/") + map + ".xml")));
+    }
+  }
+  std::uint_fast32_t seed = 1;
+  for (const auto& source : sources) {
+    SCOPED_TRACE(source.describe());
+    const auto scene = mujoco::Scene::load(source);
+    const certified::Tally t = certified::compareModes(scene, 150, seed++);
+    EXPECT_GT(t.valid, 0);
+    EXPECT_GT(t.invalid, 0);
+    if (mujoco::chooseChecker(*scene).used == mujoco::CheckerKind::kNative) {
+      EXPECT_LT(t.certified_checks, t.sampled_checks);
+    } else {
+      EXPECT_EQ(t.certified_checks, t.sampled_checks);  // MuJoCo's bounds no distance
+    }
+  }
 }
 
 }  // namespace

@@ -15,7 +15,9 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSpace.h>
 
+#include "mpm/bridge/motion_validator.h"
 #include "mpm/lattice/lattice.h"
+#include "mpm/mujoco/arm_checker_factory.h"
 #include "mpm/mujoco/scene.h"
 
 namespace mpm::bridge {
@@ -23,12 +25,24 @@ namespace mpm::bridge {
 /// The compound joint space of `scene`'s arm.
 ompl::base::StateSpacePtr makeStateSpace(const mujoco::Scene& scene);
 
+/// One setting for every planner on a space: the collision checker, the resolution motions
+/// are checked at (which the lattice planner plans at, resolutionOf), and whether motions
+/// skip states that clearance certifies free.
+struct SpaceOptions {
+  int checks_per_step = Lattice::kDefaultChecksPerStep;
+  int units = Lattice::kDefaultUnits;
+  mujoco::CheckerKind checker = mujoco::CheckerKind::kNative;
+  MotionCheck motion_check = MotionCheck::kCertified;
+};
+
 /// A SpaceInformation on makeStateSpace(scene) with a MujocoStateValidityChecker and a
-/// MujocoMotionValidator that checks `checks_per_step` configurations per step of a lattice
-/// of `units` steps per turn (the lattice planner's defaults: 8 and 256), already set up.
-/// Throws std::invalid_argument if checks_per_step < 1 or units < 1.
+/// MujocoMotionValidator as `options` say, already set up. Throws std::invalid_argument if
+/// checks_per_step < 1 or units < 1.
 ompl::base::SpaceInformationPtr makeSpaceInformation(std::shared_ptr<const mujoco::Scene> scene,
-                                                     int checks_per_step = 8,
+                                                     const SpaceOptions& options = {});
+/// The same with the given resolution and the other options' defaults.
+ompl::base::SpaceInformationPtr makeSpaceInformation(std::shared_ptr<const mujoco::Scene> scene,
+                                                     int checks_per_step,
                                                      int units = Lattice::kDefaultUnits);
 
 /// Throws std::invalid_argument naming the subspace unless `space` is a compound whose
