@@ -9,7 +9,6 @@ add_library(mpm_ompl_bridge STATIC
   src/lattice_path_cost.cpp
   src/lattice_planner.cpp
   src/motion_validator.cpp
-  src/recording_problem.cpp
   src/space_arm_checker.cpp
   src/state_space.cpp
   src/state_validity_checker.cpp)

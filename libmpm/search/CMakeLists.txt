@@ -3,6 +3,7 @@
 # search can be tested (and reused) without either.
 add_library(mpm_search STATIC
   src/best_first_search.cpp
+  src/recording_problem.cpp
   src/search_problem.cpp
   src/search_result.cpp)
 add_library(mpm::search ALIAS mpm_search)

@@ -12,13 +12,11 @@
 #include <stdexcept>
 
 #include "mpm/bridge/end_effector_goal_region.h"
+#include "mpm/bridge/motion_validator.h"
 #include "mpm/bridge/state_space.h"
 #include "mpm/bridge/state_validity_checker.h"
 #include "mpm/lattice/lattice_planner.h"
-#include "mpm/lattice/lattice_problem.h"
-#include "mpm/mujoco/arm_checker_factory.h"
-#include "mpm/search/best_first_search.h"
-#include "recording_problem.h"
+#include "mpm/mujoco/checker_pool.h"
 #include "scratch_state.h"
 #include "space_arm_checker.h"
 
@@ -78,9 +76,9 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si) : ob::Planner(
                        "1.:0.1:10.");
   declareParam<bool>("lazy", this, &LatticePlanner::setLazy, &LatticePlanner::getLazy, "0,1");
   declareParam<int>("units", this, &LatticePlanner::setUnits, &LatticePlanner::getUnits,
-                    "4:2:4096");
+                    "0:2:4096");
   declareParam<int>("checks_per_step", this, &LatticePlanner::setChecksPerStep,
-                    &LatticePlanner::getChecksPerStep, "1:1:64");
+                    &LatticePlanner::getChecksPerStep, "0:1:64");
   declareParam<std::string>("cost_model", this, &LatticePlanner::setCostModel,
                             &LatticePlanner::getCostModel, "unit,smooth");
   declareParam<double>("smoothness", this, &LatticePlanner::setSmoothness,
@@ -134,17 +132,25 @@ void LatticePlanner::setTimeLimit(double seconds) {
 }
 
 void LatticePlanner::setUnits(int units) {
-  if (units < 4 || units % 2 != 0) {
-    throw std::invalid_argument("units must be an even number >= 4, got " + std::to_string(units));
+  if (units != 0 && (units < 4 || units % 2 != 0)) {
+    throw std::invalid_argument("units must be an even number >= 4 (or 0: the space's), got " +
+                                std::to_string(units));
   }
   units_ = units;
 }
 
+int LatticePlanner::getUnits() const { return units_ > 0 ? units_ : resolutionOf(*si_).units; }
+
 void LatticePlanner::setChecksPerStep(int checks) {
-  if (checks < 1) {
-    throw std::invalid_argument("checks_per_step must be >= 1, got " + std::to_string(checks));
+  if (checks < 0) {
+    throw std::invalid_argument("checks_per_step must be >= 1 (or 0: the space's), got " +
+                                std::to_string(checks));
   }
   checks_per_step_ = checks;
+}
+
+int LatticePlanner::getChecksPerStep() const {
+  return checks_per_step_ > 0 ? checks_per_step_ : resolutionOf(*si_).checks_per_step;
 }
 
 void LatticePlanner::setCostModel(const std::string& name) {
@@ -193,17 +199,8 @@ void LatticePlanner::clear() {
   exact_start_ = exact_goal_ = nullptr;
   lattice_.reset();
   has_run_ = false;
-  tree_edges_.clear();
-  path_keys_.clear();
-  has_start_key_ = false;
-  status_ = SearchStatus::kNoPath;
-  stats_ = SearchStats{};
-  escalated_ = false;
-  backward_ = false;
-  shortcut_stats_.reset();
-  search_cost_ = 0.0;
-  goal_key_ = 0;
-  message_.clear();
+  plan_ = LatticePlan{};
+  checker_name_.clear();
   expansions_ = 0;
   edge_evaluations_ = 0;
   best_cost_ = std::numeric_limits<double>::infinity();
@@ -211,8 +208,8 @@ void LatticePlanner::clear() {
 
 ob::PlannerStatus LatticePlanner::fail(ob::PlannerStatus status, SearchStatus search_status,
                                        const std::string& message) {
-  status_ = search_status;
-  message_ = message;
+  plan_.search.status = search_status;
+  plan_.message = message;
   switch (static_cast<ob::PlannerStatus::StatusType>(status)) {
     case ob::PlannerStatus::INVALID_START:
     case ob::PlannerStatus::INVALID_GOAL:
@@ -236,7 +233,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   clear();
   has_run_ = true;
   const ob::StateSpace& space = *si_->getStateSpace();
-  lattice_ = std::make_unique<Lattice>(units_, jointRanges(space));
+  lattice_ = std::make_unique<Lattice>(getUnits(), jointRanges(space));
   const Lattice& lattice = *lattice_;
 
   const ob::State* start = pis_.nextStart();
@@ -248,18 +245,28 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   const auto* xy = dynamic_cast<const EndEffectorGoalRegion*>(goal);
   const auto* goal_state = dynamic_cast<const ob::GoalState*>(goal);
 
-  // Collision checks of lattice configurations: when the space's checker is ours, the
-  // scene's fastest exact checker (the same answers, no state conversions), else whatever
-  // si->isValid says.
-  std::unique_ptr<ArmChecker> checker;
+  // The checker every planner on the space asks: a lease of the space's own pool, or
+  // si->isValid for validity checkers the bridge does not know.
   const auto* ours =
       dynamic_cast<const MujocoStateValidityChecker*>(si_->getStateValidityChecker().get());
+  std::optional<mujoco::CheckerPool::Lease> lease;
+  std::unique_ptr<ArmChecker> space_checker;
+  ArmChecker* checker = nullptr;
   if (ours != nullptr) {
-    checker = mujoco::makeArmChecker(ours->scenePtr());
+    checker = &*lease.emplace(ours->pool());
+    checker_name_ = ours->checker().describe();
   } else {
     SpaceArmChecker::Kinematics kinematics;
     if (xy != nullptr) kinematics = [xy](const double* q) { return xy->endEffector(q); };
-    checker = std::make_unique<SpaceArmChecker>(si_, std::move(kinematics));
+    space_checker = std::make_unique<SpaceArmChecker>(si_, std::move(kinematics));
+    checker = space_checker.get();
+    checker_name_ = "space validity checker";
+  }
+  ArmReach reach;
+  if (xy != nullptr) {
+    reach = xy->scene().reach();
+  } else if (ours != nullptr) {
+    reach = ours->scene().reach();
   }
 
   ScratchState scratch(*si_);
@@ -267,84 +274,19 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     copyFromJoints(space, lattice.toRadians(config), out);
   };
 
+  LatticeTask task;
   double start_snap = 0.0;
-  const LatticeConfig start_config = lattice.nearest(toJoints(space, start), &start_snap);
-  const bool join_start = start_snap > kOnLattice;
+  task.start = lattice.nearest(toJoints(space, start), &start_snap);
+  LatticePlanHooks hooks;
+  if (start_snap > kOnLattice) {
+    hooks.join_start = [&] {
+      toState(task.start, scratch.get());
+      return si_->checkMotion(start, scratch.get());
+    };
+  }
 
-  // The lattice layer's goal; for goals it does not know, a placeholder that the recording
-  // problem's goal test and heuristic replace.
-  Goal lattice_goal = ConfigurationGoal{start_config};
-  double max_ee_step = 0.0;
-  bool custom_goal = true;
   const ob::State* exact_goal = nullptr;
   std::vector<double> goal_q;
-  LatticeConfig goal_config;
-  if (xy != nullptr) {
-    if (!xy->isReachable()) {
-      std::ostringstream msg;
-      msg << "goal point (" << xy->x() << ", " << xy->y() << ") is beyond the arm's reach "
-          << xy->scene().reach().total() << " plus tolerance " << xy->tolerance();
-      return fail(ob::PlannerStatus::INVALID_GOAL, SearchStatus::kInvalidGoal, msg.str());
-    }
-    lattice_goal = xy->goal();
-    max_ee_step = maxEndEffectorStep(xy->scene().reach().from_joint, lattice.delta());
-    custom_goal = false;
-  } else if (goal_state != nullptr) {
-    exact_goal = goal_state->getState();
-    if (!si_->satisfiesBounds(exact_goal)) {
-      return fail(ob::PlannerStatus::INVALID_GOAL, SearchStatus::kInvalidGoal,
-                  "the goal state is out of bounds");
-    }
-    if (!si_->isValid(exact_goal)) {
-      return fail(ob::PlannerStatus::INVALID_GOAL, SearchStatus::kInvalidGoal,
-                  "the goal state is in collision");
-    }
-    goal_q = toJoints(space, exact_goal);
-    if (goal_tolerance_ == 0.0) {
-      goal_config = lattice.nearest(goal_q);
-      lattice_goal = ConfigurationGoal{goal_config};
-      custom_goal = false;
-    }
-  }
-
-  LatticeProblemOptions problem_options;
-  problem_options.checks_per_step = checks_per_step_;
-  problem_options.cost = CostModel::fromName(cost_model_, smoothness_);
-  problem_options.prefix_heuristic = prefix_heuristic_;
-  LatticeProblem problem(lattice, *checker, lattice_goal, problem_options, max_ee_step);
-  RecordingProblem recorder(problem, export_tree_, expansions_, edge_evaluations_);
-
-  if (!problem.isFree(start_config)) {
-    return fail(ob::PlannerStatus::INVALID_START, SearchStatus::kInvalidStart,
-                "the lattice configuration nearest to the start, " + formatConfig(start_config) +
-                    ", is in collision");
-  }
-  if (join_start) {
-    toState(start_config, scratch.get());
-    if (!si_->checkMotion(start, scratch.get())) {
-      return fail(ob::PlannerStatus::INVALID_START, SearchStatus::kInvalidStart,
-                  "the straight motion from the start state to its nearest lattice "
-                  "configuration " +
-                      formatConfig(start_config) + " is in collision");
-    }
-    exact_start_ = si_->cloneState(start);
-  }
-  if (exact_goal != nullptr && !custom_goal) {
-    if (!problem.isFree(goal_config)) {
-      return fail(ob::PlannerStatus::INVALID_GOAL, SearchStatus::kInvalidGoal,
-                  "the lattice configuration nearest to the goal, " + formatConfig(goal_config) +
-                      ", is in collision");
-    }
-    if (jointGaps(lattice, goal_config, goal_q).max > kOnLattice) {
-      toState(goal_config, scratch.get());
-      if (!si_->checkMotion(scratch.get(), exact_goal)) {
-        return fail(ob::PlannerStatus::INVALID_GOAL, SearchStatus::kInvalidGoal,
-                    "the straight motion from the goal's nearest lattice configuration " +
-                        formatConfig(goal_config) + " to the goal state is in collision");
-      }
-    }
-  }
-
   // Goal tests the lattice layer does not have, cached per configuration (keys of the
   // smooth cost model also carry the previous move).
   std::unordered_map<StateKey, bool> goal_cache;
@@ -359,163 +301,147 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     }
     return found->second;
   };
-  if (custom_goal && exact_goal != nullptr) {
-    auto distance = [&](StateKey key) {
-      lattice.decode(key, config.data());
-      return jointGaps(lattice, config, goal_q).sum;
+  const CostModel cost = CostModel::fromName(cost_model_, smoothness_);
+  if (xy != nullptr) {
+    task.goal = xy->goal();
+  } else if (goal_state != nullptr) {
+    exact_goal = goal_state->getState();
+    if (!si_->satisfiesBounds(exact_goal)) {
+      return fail(ob::PlannerStatus::INVALID_GOAL, SearchStatus::kInvalidGoal,
+                  "the goal state is out of bounds");
+    }
+    if (!si_->isValid(exact_goal)) {
+      return fail(ob::PlannerStatus::INVALID_GOAL, SearchStatus::kInvalidGoal,
+                  "the goal state is in collision");
+    }
+    goal_q = toJoints(space, exact_goal);
+    if (goal_tolerance_ == 0.0) {
+      const LatticeConfig goal_config = lattice.nearest(goal_q);
+      task.goal = ConfigurationGoal{goal_config};
+      if (jointGaps(lattice, goal_config, goal_q).max > kOnLattice) {
+        hooks.join_goal = [&, goal_config] {
+          toState(goal_config, scratch.get());
+          return si_->checkMotion(scratch.get(), exact_goal);
+        };
+      }
+    } else {
+      auto distance = [&](StateKey key) {
+        lattice.decode(key, config.data());
+        return jointGaps(lattice, config, goal_q).sum;
+      };
+      // Within the tolerance (L1 in radians, as si->distance measures it) and joined to the
+      // exact goal by a valid straight motion.
+      hooks.is_goal = [&, distance](StateKey key) {
+        if (distance(key) > goal_tolerance_) return false;
+        return cached(key, [&](const ob::State* s) { return si_->checkMotion(s, exact_goal); });
+      };
+      // A unit move changes the L1 distance by at most delta: admissible and consistent.
+      hooks.heuristic = [&, distance](StateKey key) {
+        return cost.minActionCost() * std::max(0.0, distance(key) - goal_tolerance_) /
+               lattice.delta();
+      };
+    }
+  } else {
+    hooks.is_goal = [&](StateKey key) {
+      return cached(key, [goal](const ob::State* s) { return goal->isSatisfied(s); });
     };
-    // Within the tolerance (L1 in radians, as si->distance measures it) and joined to the
-    // exact goal by a valid straight motion.
-    recorder.setGoal(
-        [&, distance](StateKey key) {
-          if (distance(key) > goal_tolerance_) return false;
-          return cached(key, [&](const ob::State* s) { return si_->checkMotion(s, exact_goal); });
-        },
-        // A unit move changes the L1 distance by at most delta: admissible and consistent.
-        [&, distance](StateKey key) {
-          return problem_options.cost.minActionCost() *
-                 std::max(0.0, distance(key) - goal_tolerance_) / lattice.delta();
-        });
-  } else if (custom_goal) {
-    recorder.setGoal(
-        [&](StateKey key) {
-          return cached(key, [goal](const ob::State* s) { return goal->isSatisfied(s); });
-        },
-        [](StateKey) { return 0.0; });
+    hooks.heuristic = [](StateKey) { return 0.0; };
   }
+  if (hooks.is_goal) task.goal = ConfigurationGoal{task.start};  // a placeholder
+  hooks.expansions = &expansions_;
+  hooks.edge_evaluations = &edge_evaluations_;
+  hooks.record_tree = export_tree_;
 
-  SearchOptions options;
-  options.weight = weight_;
-  options.lazy = lazy_;
-  if (max_expansions_ > 0) options.max_expansions = max_expansions_;
+  LatticePlannerOptions options;
+  options.problem.checks_per_step = getChecksPerStep();
+  options.problem.cost = cost;
+  options.problem.prefix_heuristic = prefix_heuristic_;
+  options.search.weight = weight_;
+  options.search.lazy = lazy_;
+  if (max_expansions_ > 0) options.search.max_expansions = max_expansions_;
   if (max_memory_mb_ > 0.0) {
-    options.max_memory_bytes = static_cast<std::uint64_t>(max_memory_mb_ * kBytesPerMb);
+    options.search.max_memory_bytes = static_cast<std::uint64_t>(max_memory_mb_ * kBytesPerMb);
   }
   // The condition at every expansion, as OMPL planners evaluate theirs once per iteration
   // (an IterationTerminationCondition counts on that); the own limit as the search's
   // deadline, which it keeps across large reallocations too.
-  options.stop = [&ptc] { return ptc(); };
-  if (time_limit_ > 0.0) {
-    options.deadline = deadlineIn(time_limit_, begin);
-  }
+  options.search.stop = [&ptc] { return ptc(); };
+  if (time_limit_ > 0.0) options.search.deadline = deadlineIn(time_limit_, begin);
+  options.escalation.after = escalate_after_;
+  options.escalation.both_directions = both_ways_;
+  options.shortcut = shortcut_;
 
-  start_key_ = problem.startKey(start_config);
-  has_start_key_ = true;
-  PrefixEscalation escalation;
-  escalation.after = custom_goal ? 0 : escalate_after_;  // a custom goal has its own heuristic
-  escalation.both_directions = both_ways_;
-  // The search from the goal (PrefixEscalation): its tree is not exported, its expansions
-  // count in the planner's progress properties all the same.
-  std::optional<LatticeProblem> backward_problem;
-  std::optional<RecordingProblem> backward_recorder;
-  BackwardFactory backward;
-  if (const auto* cfg = std::get_if<ConfigurationGoal>(&lattice_goal); cfg && !custom_goal) {
-    backward = [&, goal = cfg->config] {
-      backward_problem.emplace(lattice, *checker, ConfigurationGoal{start_config}, problem_options,
-                               max_ee_step);
-      backward_recorder.emplace(*backward_problem, false, expansions_, edge_evaluations_);
-      return SearchDirection{*backward_problem, *backward_recorder,
-                             backward_problem->startKey(goal)};
-    };
-  }
-  EscalationOutcome outcome;
-  const SearchResult result = searchWithEscalation(
-      {problem, recorder, start_key_}, options, escalation, &outcome,
-      [&recorder] { recorder.clearTree(); }, backward);
-  escalated_ = outcome.escalated;
-  backward_ = outcome.backward;
-  tree_edges_ = recorder.takeTreeEdges();
-  path_keys_ = result.path;
-  status_ = result.status;
-  stats_ = result.stats;
-  stats_.collision_checks = checker->collisionChecks();
-
-  switch (result.status) {
+  plan_ = planOnLattice(lattice, *checker, reach, task, options, hooks);
+  switch (plan_.search.status) {
     case SearchStatus::kSolved:
       break;
-    case SearchStatus::kTimeout:
-      return fail(ob::PlannerStatus::TIMEOUT, result.status,
-                  "stopped by the termination condition after " +
-                      std::to_string(stats_.expansions) + " expansions");
-    case SearchStatus::kExpansionLimit:
-      return fail(ob::PlannerStatus::TIMEOUT, result.status,
-                  "stopped by max_expansions = " + std::to_string(max_expansions_));
-    case SearchStatus::kMemoryLimit:
-      return fail(ob::PlannerStatus::TIMEOUT, result.status,
-                  "stopped by max_memory_mb = " + ompl::toString(max_memory_mb_) + " after " +
-                      std::to_string(stats_.expansions) + " expansions");
-    default:
-      return fail(kExhausted, SearchStatus::kNoPath,
-                  "no path: every lattice configuration reachable from the start from which "
-                  "the goal could still be reached was explored (" +
-                      std::to_string(stats_.expansions) + " expansions at " +
-                      std::to_string(units_) + " units per turn)");
+    case SearchStatus::kInvalidStart:
+      return fail(ob::PlannerStatus::INVALID_START, plan_.search.status, plan_.message);
+    case SearchStatus::kInvalidGoal:
+      return fail(ob::PlannerStatus::INVALID_GOAL, plan_.search.status, plan_.message);
+    case SearchStatus::kNoPath:
+      return fail(kExhausted, plan_.search.status, plan_.message);
+    default:  // the time limit or the termination condition, max_expansions, max_memory_mb
+      return fail(ob::PlannerStatus::TIMEOUT, plan_.search.status, plan_.message);
   }
-
-  search_cost_ = result.cost;
-  goal_key_ = path_keys_.back();
-  double cost = result.cost;
-  if (shortcut_ && weight_ > 1.0) {
-    PathShortcutOptions limits;
-    limits.stop = stopOrDeadline(options);
-    shortcut_stats_ = shortcutPath(problem, path_keys_, limits);
-    cost = shortcut_stats_->cost_after;
-  }
+  if (hooks.join_start) exact_start_ = si_->cloneState(start);
 
   auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-  for (StateKey key : path_keys_) {
-    lattice.decode(key, config.data());
-    toState(config, scratch.get());
+  for (const LatticeConfig& c : plan_.path) {
+    toState(c, scratch.get());
     path->append(scratch.get());
   }
   // The path starts and ends at the exact states: joined to the lattice when off it,
   // otherwise in place of the lattice point (they differ by rounding only).
-  if (join_start) {
+  if (hooks.join_start) {
     path->prepend(start);
   } else {
     si_->copyState(path->getState(0), start);
   }
   if (exact_goal != nullptr) {
-    lattice.decode(path_keys_.back(), config.data());
-    const bool join_goal = jointGaps(lattice, config, goal_q).max > kOnLattice;
+    const bool join_goal = jointGaps(lattice, plan_.path.back(), goal_q).max > kOnLattice;
     // A one-state lattice path already holds the start: never overwrite it.
-    if (join_goal || (path_keys_.size() == 1 && !join_start)) {
+    if (join_goal || (plan_.path.size() == 1 && !hooks.join_start)) {
       path->append(exact_goal);
     } else {
       si_->copyState(path->getState(path->getStateCount() - 1), exact_goal);
     }
     if (join_goal) exact_goal_ = si_->cloneState(exact_goal);
   }
-  best_cost_ = cost;
+  best_cost_ = plan_.search.cost;
   pdef_->addSolutionPath(path, false, 0.0, getName());
+  const SearchStats& stats = plan_.search.stats;
   OMPL_INFORM("%s: solved, lattice cost %g (search %g), %llu expansions, %llu collision checks",
-              getName().c_str(), cost, result.cost,
-              static_cast<unsigned long long>(stats_.expansions),
-              static_cast<unsigned long long>(stats_.collision_checks));
+              getName().c_str(), plan_.search.cost, plan_.search_cost,
+              static_cast<unsigned long long>(stats.expansions),
+              static_cast<unsigned long long>(stats.collision_checks));
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
 void LatticePlanner::getPlannerData(ob::PlannerData& data) const {
   Planner::getPlannerData(data);
   if (!has_run_) return;
-  data.properties["expansions INTEGER"] = std::to_string(stats_.expansions);
-  data.properties["generated INTEGER"] = std::to_string(stats_.generated);
-  data.properties["edge_evaluations INTEGER"] = std::to_string(stats_.edge_evaluations);
-  data.properties["collision_checks INTEGER"] = std::to_string(stats_.collision_checks);
-  data.properties["lattice_exhausted BOOLEAN"] = status_ == SearchStatus::kNoPath ? "1" : "0";
-  data.properties["search_status VARCHAR"] = toString(status_);
-  if (status_ == SearchStatus::kSolved) {
+  const SearchStats& stats = plan_.search.stats;
+  const SearchStatus status = plan_.search.status;
+  data.properties["checker VARCHAR"] = checker_name_;
+  data.properties["expansions INTEGER"] = std::to_string(stats.expansions);
+  data.properties["generated INTEGER"] = std::to_string(stats.generated);
+  data.properties["edge_evaluations INTEGER"] = std::to_string(stats.edge_evaluations);
+  data.properties["collision_checks INTEGER"] = std::to_string(stats.collision_checks);
+  data.properties["lattice_exhausted BOOLEAN"] = status == SearchStatus::kNoPath ? "1" : "0";
+  data.properties["search_status VARCHAR"] = toString(status);
+  if (status == SearchStatus::kSolved) {
     data.properties["lattice_cost REAL"] = ompl::toString(best_cost_.load());
-    data.properties["search_cost REAL"] = ompl::toString(search_cost_);
+    data.properties["search_cost REAL"] = ompl::toString(plan_.search_cost);
   }
-  if (shortcut_stats_) {
-    data.properties["shortcut_edge_checks INTEGER"] =
-        std::to_string(shortcut_stats_->edges_checked);
+  if (const auto& shortcut = plan_.shortcut) {
+    data.properties["shortcut_edge_checks INTEGER"] = std::to_string(shortcut->edges_checked);
     data.properties["shortcut_collision_checks INTEGER"] =
-        std::to_string(shortcut_stats_->collision_checks);
-    data.properties["shortcut_time REAL"] = ompl::toString(shortcut_stats_->time_ms / 1000.0);
+        std::to_string(shortcut->collision_checks);
+    data.properties["shortcut_time REAL"] = ompl::toString(shortcut->time_ms / 1000.0);
   }
-  if (!has_start_key_) return;
+  // Nothing was searched when the start or the goal was rejected.
+  if (status == SearchStatus::kInvalidStart || status == SearchStatus::kInvalidGoal) return;
   const Lattice& lattice = *lattice_;
   const ob::StateSpace& space = *si_->getStateSpace();
   auto vertexOf = [&](StateKey key) {
@@ -531,29 +457,28 @@ void LatticePlanner::getPlannerData(ob::PlannerData& data) const {
   if (export_tree_) {
     // A child's last recorded edge names its parent.
     std::unordered_map<StateKey, StateKey> parent_of;
-    parent_of.reserve(tree_edges_.size());
-    for (const auto& [child, parent] : tree_edges_) parent_of[child] = parent;
+    parent_of.reserve(plan_.tree.size());
+    for (const auto& [child, parent] : plan_.tree) parent_of[child] = parent;
     for (const auto& [child, parent] : parent_of) data.addEdge(vertexOf(parent), vertexOf(child));
-  } else {
-    for (std::size_t k = 1; k < path_keys_.size(); ++k) {
-      data.addEdge(vertexOf(path_keys_[k - 1]), vertexOf(path_keys_[k]));
-    }
   }
+  // The path, start to goal, whichever way it was found (addEdge skips the tree's own).
+  const std::vector<StateKey>& keys = plan_.search.path;
+  for (std::size_t k = 1; k < keys.size(); ++k) {
+    data.addEdge(vertexOf(keys[k - 1]), vertexOf(keys[k]));
+  }
+  const StateKey start_key = plan_.start_key;
   if (exact_start_ != nullptr) {
     data.addStartVertex(ob::PlannerDataVertex(exact_start_));
-    data.addEdge(ob::PlannerDataVertex(exact_start_), vertexOf(start_key_));
+    data.addEdge(ob::PlannerDataVertex(exact_start_), vertexOf(start_key));
   } else {
-    data.addStartVertex(vertexOf(start_key_));
+    data.addStartVertex(vertexOf(start_key));
   }
-  if (!path_keys_.empty()) {
-    // The same configuration either way; with the smooth cost model the keys also hold the
-    // move into it, which a shortcut may change.
-    const StateKey goal = export_tree_ ? goal_key_ : path_keys_.back();
+  if (!keys.empty()) {
     if (exact_goal_ != nullptr) {
       data.addGoalVertex(ob::PlannerDataVertex(exact_goal_));
-      data.addEdge(vertexOf(goal), ob::PlannerDataVertex(exact_goal_));
+      data.addEdge(vertexOf(keys.back()), ob::PlannerDataVertex(exact_goal_));
     } else {
-      data.addGoalVertex(vertexOf(goal));
+      data.addGoalVertex(vertexOf(keys.back()));
     }
   }
 }

@@ -335,7 +335,8 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
        std::vector<std::pair<std::string, std::string>>{{"weight", "0.5"},
                                                         {"units", "7"},
                                                         {"units", "2"},
-                                                        {"checks_per_step", "0"},
+                                                        {"units", "-2"},
+                                                        {"checks_per_step", "-1"},
                                                         {"cost_model", "manhattan"},
                                                         {"smoothness", "-1"},
                                                         {"goal_tolerance", "-0.1"},
@@ -466,7 +467,8 @@ TEST_F(LatticePlannerTest, TerminationConditionAlreadyTrueReturnsAtOnce) {
   EXPECT_EQ(planner_->searchStatus(), SearchStatus::kTimeout);
   EXPECT_EQ(planner_->searchStats().expansions, 0u);
   EXPECT_FALSE(ss->getProblemDefinition()->hasSolution());
-  EXPECT_TRUE(console_.has(ompl::msg::LOG_INFO, "termination condition")) << console_.all();
+  // The message of `mpm plan`'s time limit: one pipeline, one message.
+  EXPECT_TRUE(console_.has(ompl::msg::LOG_INFO, "stopped by the time limit")) << console_.all();
   // Stopped after ten polls: ten expansions.
   ob::IterationTerminationCondition ten(10);
   EXPECT_EQ(planner_->solve(ten), ob::PlannerStatus::TIMEOUT);
@@ -602,7 +604,7 @@ TEST_F(LatticePlannerTest, ExpansionLimitIsATimeoutWithItsOwnStatus) {
   EXPECT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::TIMEOUT);
   EXPECT_EQ(planner_->searchStatus(), SearchStatus::kExpansionLimit);
   EXPECT_EQ(planner_->searchStats().expansions, 10u);
-  EXPECT_TRUE(console_.has(ompl::msg::LOG_INFO, "max_expansions = 10"));
+  EXPECT_TRUE(console_.has(ompl::msg::LOG_INFO, "stopped by the expansion limit"));
   ob::PlannerData data(si);
   planner_->getPlannerData(data);
   EXPECT_EQ(data.properties["lattice_exhausted BOOLEAN"], "0");

@@ -157,17 +157,22 @@ std::string formatConfig(const LatticeConfig& config) {
 }
 
 LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const ArmReach& reach,
-                          const LatticeTask& task, const LatticePlannerOptions& options) {
-  requireOnLattice(lattice, task.start, "start");
-  if (const auto* cfg = std::get_if<ConfigurationGoal>(&task.goal)) {
-    requireOnLattice(lattice, cfg->config, "goal");
+                          const LatticeTask& task, const LatticePlannerOptions& options,
+                          const LatticePlanHooks& hooks) {
+  const bool custom_goal = static_cast<bool>(hooks.is_goal);
+  if (custom_goal != static_cast<bool>(hooks.heuristic)) {
+    throw std::invalid_argument("planOnLattice: a custom goal needs both a test and a heuristic");
   }
+  requireOnLattice(lattice, task.start, "start");
+  const auto* cfg = custom_goal ? nullptr : std::get_if<ConfigurationGoal>(&task.goal);
+  if (cfg) requireOnLattice(lattice, cfg->config, "goal");
   requireValid(options.shortcut_limits);
   const double step = maxEndEffectorStep(reach.from_joint, lattice.delta());
   LatticeProblem problem(lattice, checker, task.goal, options.problem, step);
   const std::uint64_t checks_before = checker.collisionChecks();
 
   LatticePlan plan;
+  plan.start_key = problem.startKey(task.start);
   auto invalid = [&](SearchStatus status, std::string message) {
     plan.search.status = status;
     plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
@@ -178,42 +183,76 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     return invalid(SearchStatus::kInvalidStart,
                    "start " + formatConfig(task.start) + " is in collision");
   }
-  if (const auto* cfg = std::get_if<ConfigurationGoal>(&task.goal)) {
+  if (hooks.join_start && !hooks.join_start()) {
+    return invalid(SearchStatus::kInvalidStart,
+                   "the straight motion from the start state to its nearest lattice "
+                   "configuration " +
+                       formatConfig(task.start) + " is in collision");
+  }
+  if (cfg) {
     if (!problem.isFree(cfg->config)) {
       return invalid(SearchStatus::kInvalidGoal,
                      "goal " + formatConfig(cfg->config) + " is in collision");
     }
-  } else {
-    const auto& xy = std::get<EndEffectorGoal>(task.goal);
+    if (hooks.join_goal && !hooks.join_goal()) {
+      return invalid(SearchStatus::kInvalidGoal,
+                     "the straight motion from the goal's nearest lattice configuration " +
+                         formatConfig(cfg->config) + " to the goal state is in collision");
+    }
+  } else if (const auto* xy = custom_goal ? nullptr : std::get_if<EndEffectorGoal>(&task.goal)) {
     // The end effector never gets farther from the base than the arm's total reach.
-    const double d = std::hypot(xy.x - reach.base[0], xy.y - reach.base[1]);
-    if (reach.total() > 0.0 && d > reach.total() + xy.tolerance) {
+    const double d = std::hypot(xy->x - reach.base[0], xy->y - reach.base[1]);
+    if (reach.total() > 0.0 && d > reach.total() + xy->tolerance) {
       std::ostringstream msg;
-      msg << "goal point (" << xy.x << ", " << xy.y << ") is " << d << " from the base at ("
+      msg << "goal point (" << xy->x << ", " << xy->y << ") is " << d << " from the base at ("
           << reach.base[0] << ", " << reach.base[1] << "), beyond the arm's reach " << reach.total()
-          << " plus tolerance " << xy.tolerance;
+          << " plus tolerance " << xy->tolerance;
       return invalid(SearchStatus::kInvalidGoal, msg.str());
     }
   }
 
+  // What the hooks watch or replace, in a wrapper of each direction's problem; without
+  // hooks the search asks the lattice problem itself (one virtual call less per query).
+  std::atomic<std::uint64_t> no_expansions{0}, no_edge_evaluations{0};
+  auto& expansions = hooks.expansions ? *hooks.expansions : no_expansions;
+  auto& edge_evaluations = hooks.edge_evaluations ? *hooks.edge_evaluations : no_edge_evaluations;
+  std::optional<RecordingProblem> recorder;
+  SearchProblem* searched = &problem;
+  if (hooks.watches()) {
+    recorder.emplace(problem, hooks.record_tree, expansions, edge_evaluations);
+    if (custom_goal) recorder->setGoal(hooks.is_goal, hooks.heuristic);
+    searched = &*recorder;
+  }
+
   // The search from the goal, if the escalation asks for it: the same problem, start and
-  // goal swapped (only cfg goals are reversible).
+  // goal swapped (only cfg goals are reversible). Its tree is not recorded.
   std::optional<LatticeProblem> backward_problem;
+  std::optional<RecordingProblem> backward_recorder;
   BackwardFactory backward;
-  if (const auto* cfg = std::get_if<ConfigurationGoal>(&task.goal)) {
+  if (cfg) {
     backward = [&, goal = cfg->config] {
       backward_problem.emplace(lattice, checker, ConfigurationGoal{task.start}, options.problem,
                                step);
-      return SearchDirection{*backward_problem, *backward_problem,
-                             backward_problem->startKey(goal)};
+      SearchProblem* back = &*backward_problem;
+      if (hooks.watches()) {
+        back = &backward_recorder.emplace(*backward_problem, false, expansions, edge_evaluations);
+      }
+      return SearchDirection{*backward_problem, *back, backward_problem->startKey(goal)};
     };
   }
+  PrefixEscalation escalation = options.escalation;
+  if (custom_goal) escalation.after = 0;  // a custom goal brings its own heuristic
   EscalationOutcome outcome;
-  plan.search = searchWithEscalation({problem, problem, problem.startKey(task.start)},
-                                     options.search, options.escalation, &outcome, {}, backward);
+  auto on_restart = [&recorder] {
+    if (recorder) recorder->clearTree();
+  };
+  plan.search = searchWithEscalation({problem, *searched, plan.start_key}, options.search,
+                                     escalation, &outcome, on_restart, backward);
   plan.escalated = outcome.escalated;
   plan.backward = outcome.backward;
   plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
+  if (recorder) plan.tree = recorder->takeTreeEdges();
+  plan.search_cost = plan.search.cost;
   if (options.shortcut && options.search.weight > 1.0 &&
       plan.search.status == SearchStatus::kSolved) {
     PathShortcutOptions limits = options.shortcut_limits;
@@ -228,7 +267,8 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     case SearchStatus::kNoPath:
       plan.message =
           "no path: every lattice configuration reachable from the start from which the "
-          "goal could still be reached was explored at this resolution";
+          "goal could still be reached was explored at this resolution (" +
+          std::to_string(lattice.units()) + " units per turn)";
       break;
     case SearchStatus::kTimeout:
       plan.message = "stopped by the time limit";

@@ -3,12 +3,19 @@
 //
 //   ss.setPlanner(std::make_shared<mpm::bridge::LatticePlanner>(si));
 //
-// beside RRTConnect or PRM on the same space, checker and problem. It plans on the lattice of
-// `units` steps per turn over any joint space (a compound of SO2 and one-dimensional real
-// subspaces, see state_space.h) with the lattice layer's LatticeProblem and the search core.
-// Configurations are checked through the SpaceInformation, so any OMPL validity checker
-// works; when the checker is a MujocoStateValidityChecker the planner asks MuJoCo directly
-// (the same answers, without converting states).
+// beside RRTConnect or PRM on the same space, checker and problem. It plans over any joint
+// space (a compound of SO2 and one-dimensional real subspaces, see state_space.h) with the
+// lattice layer's planOnLattice, the very pipeline `mpm plan` runs: this class translates
+// OMPL's start, goal and termination condition into a lattice task and the plan back into a
+// PathGeometric, nothing more.
+//
+// Like for like with the other planners on the space:
+// - Resolution: the lattice's units and checks per step are the space's motion validator's
+//   (resolutionOf: a MujocoMotionValidator's, else 256 and 8), unless the parameters units
+//   or checks_per_step are set (0, the default, means the space's).
+// - Collisions: with a MujocoStateValidityChecker, the planner leases a checker of its pool
+//   for the search (the checker every planner on the space asks, the same answers, no
+//   state conversions); with any other validity checker, si->isValid.
 //
 // Goals (specs_.recognizedGoal is GOAL_ANY):
 // - GoalState: the lattice configuration nearest to it (or, with goal_tolerance > 0, any
@@ -50,7 +57,6 @@
 #include "mpm/lattice/lattice.h"
 #include "mpm/lattice/lattice_planner.h"
 #include "mpm/lattice/path_shortcut.h"
-#include "mpm/search/large_page_allocator.h"
 #include "mpm/search/search_result.h"
 
 namespace mpm::bridge {
@@ -68,12 +74,14 @@ class LatticePlanner : public ompl::base::Planner {
   void clear() override;
   /// The last search's tree (every state reached, an edge from its parent; the start and the
   /// goal marked, with the joins to off-lattice start and goal states) and its statistics as
-  /// properties: "expansions INTEGER", "generated INTEGER", "edge_evaluations INTEGER",
-  /// "collision_checks INTEGER" (the search's), "lattice_cost REAL" and "search_cost REAL"
-  /// (when solved: the path's cost and the search's, before the shortcut), "shortcut_edge_checks
-  /// INTEGER", "shortcut_collision_checks INTEGER" and "shortcut_time REAL" (seconds; when the
-  /// path was shortcut), "lattice_exhausted BOOLEAN" and "search_status VARCHAR". The tree is
-  /// the search's: a shortcut path's states need not be in it.
+  /// properties: "checker VARCHAR" (the collision checker the search asked, and why the
+  /// native one was refused if it was), "expansions INTEGER", "generated INTEGER",
+  /// "edge_evaluations INTEGER", "collision_checks INTEGER" (the search's), "lattice_cost REAL" and
+  /// "search_cost REAL" (when solved: the path's cost and the search's, before the shortcut),
+  /// "shortcut_edge_checks INTEGER", "shortcut_collision_checks INTEGER" and "shortcut_time REAL"
+  /// (seconds; when the path was shortcut), "lattice_exhausted BOOLEAN" and "search_status
+  /// VARCHAR". The graph is the search tree from the start and the solution path from start to goal
+  /// (which need not be in that tree: a shortcut path, or one found by the search from the goal).
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
   // Parameters, declared with declareParam so Benchmark logs them. Setters throw
@@ -82,10 +90,13 @@ class LatticePlanner : public ompl::base::Planner {
   double getWeight() const { return weight_; }
   void setLazy(bool lazy);  ///< Lazy (Weighted) A*: edges checked when popped
   bool getLazy() const { return lazy_; }
-  void setUnits(int units);  ///< lattice steps per turn: even, >= 4
-  int getUnits() const { return units_; }
-  void setChecksPerStep(int checks);  ///< configurations checked per unit move, >= 1
-  int getChecksPerStep() const { return checks_per_step_; }
+  /// Lattice steps per turn: even, >= 4; 0 (default): the space's (resolutionOf).
+  void setUnits(int units);
+  /// The units the planner plans at: the parameter, or the space's.
+  int getUnits() const;
+  /// Configurations checked per unit move, >= 1; 0 (default): the space's (resolutionOf).
+  void setChecksPerStep(int checks);
+  int getChecksPerStep() const;
   void setCostModel(const std::string& name);  ///< "unit" or "smooth"
   std::string getCostModel() const { return cost_model_; }
   void setSmoothness(double c);  ///< c >= 0 of the smooth cost model
@@ -124,30 +135,32 @@ class LatticePlanner : public ompl::base::Planner {
   bool getExportTree() const { return export_tree_; }
 
   /// The last solve's search outcome, statistics and (for every failure) message.
-  SearchStatus searchStatus() const { return status_; }
-  const SearchStats& searchStats() const { return stats_; }
+  SearchStatus searchStatus() const { return plan_.search.status; }
+  const SearchStats& searchStats() const { return plan_.search.stats; }
   /// Whether the last solve started over with a wider prefix heuristic (its statistics
   /// then add up both runs).
-  bool escalated() const { return escalated_; }
+  bool escalated() const { return plan_.escalated; }
   /// Whether the last solve's path was found by the search from the goal (it started over,
   /// and searched both ways: mpm::PrefixEscalation).
-  bool foundBackward() const { return backward_; }
+  bool foundBackward() const { return plan_.backward; }
   /// The last solve's shortcut, if the path was shortcut.
-  const std::optional<PathShortcutStats>& shortcutStats() const { return shortcut_stats_; }
-  const std::string& message() const { return message_; }
+  const std::optional<PathShortcutStats>& shortcutStats() const { return plan_.shortcut; }
+  const std::string& message() const { return plan_.message; }
+  /// The collision checker of the last solve: "native", "mujoco" (with why the native one
+  /// was refused, if it was asked for), or "space validity checker".
+  const std::string& checkerName() const { return checker_name_; }
   /// Lattice cost of the last solution (in units of the cost model), infinity if none.
   double latticeCost() const { return best_cost_.load(); }
 
  private:
-  struct Run;
   ompl::base::PlannerStatus fail(ompl::base::PlannerStatus status, SearchStatus search_status,
                                  const std::string& message);
   void freeTreeStates() const;
 
   double weight_ = 1.0;
   bool lazy_ = false;
-  int units_ = Lattice::kDefaultUnits;
-  int checks_per_step_ = 8;
+  int units_ = 0;
+  int checks_per_step_ = 0;
   std::string cost_model_ = "unit";
   double smoothness_ = 1.0;
   bool prefix_heuristic_ = true;
@@ -162,22 +175,9 @@ class LatticePlanner : public ompl::base::Planner {
 
   // The last solve.
   bool has_run_ = false;
-  SearchStatus status_ = SearchStatus::kNoPath;
-  SearchStats stats_;
-  bool escalated_ = false;
-  bool backward_ = false;
-  std::optional<PathShortcutStats> shortcut_stats_;
-  double search_cost_ = 0.0;
-  std::string message_;
+  LatticePlan plan_;  ///< its path keys after the shortcut, its tree as recorded
+  std::string checker_name_;
   std::unique_ptr<Lattice> lattice_;
-  /// The search tree as recorded: (child, parent) for every valid edge the search checked,
-  /// in order, the last one of a child naming its parent (see recording_problem.h).
-  std::vector<std::pair<StateKey, StateKey>, LargePageAllocator<std::pair<StateKey, StateKey>>>
-      tree_edges_;
-  std::vector<StateKey> path_keys_;  ///< the solution, after the shortcut
-  StateKey goal_key_ = 0;            ///< where the search's path ends, in its tree
-  StateKey start_key_ = 0;
-  bool has_start_key_ = false;
   /// The exact start and goal states when they are off the lattice (joined by a motion; the
   /// goal only once solved).
   ompl::base::State* exact_start_ = nullptr;

@@ -1,8 +1,13 @@
 #pragma once
 // One call from a task to a plan: validates the task, builds the LatticeProblem, runs the
-// best-first search, shortcuts a Weighted A* path and turns keys back into configurations.
+// best-first search (PrefixEscalation), shortcuts a Weighted A* path and turns keys back
+// into configurations. `mpm plan` calls it as it is; the OMPL planner (mpm::bridge::
+// LatticePlanner) calls it with LatticePlanHooks for what only it has (goals the lattice
+// does not know, off-lattice start and goal states, progress counters, the search tree),
+// so both run the same steps with the same messages.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -15,6 +20,7 @@
 #include "mpm/lattice/path_shortcut.h"
 #include "mpm/lattice/task.h"
 #include "mpm/search/best_first_search.h"
+#include "mpm/search/recording_problem.h"
 
 namespace mpm {
 
@@ -60,10 +66,43 @@ struct LatticePlannerOptions {
   PathShortcutOptions shortcut_limits;
 };
 
+/// What a caller adds to planOnLattice's pipeline. Every hook is optional.
+struct LatticePlanHooks {
+  /// A goal test and its heuristic in place of the task's goal, for goals the lattice layer
+  /// does not know (the task's goal is then a placeholder, and its configuration unused).
+  /// The heuristic must be admissible and consistent for optimal (within w) costs. Such a
+  /// search neither starts over nor searches from the goal.
+  std::function<bool(StateKey)> is_goal;
+  std::function<double(StateKey)> heuristic;
+  /// The joins of off-lattice ends: whether the straight motion from the exact start to
+  /// task.start is free, and from a cfg goal's configuration to the exact goal. Asked after
+  /// that end was found free, before the search; false fails the plan (kInvalidStart,
+  /// kInvalidGoal) with a message that says so.
+  std::function<bool()> join_start;
+  std::function<bool()> join_goal;
+  /// Counters of every direction's expansions and edge evaluations while the search runs
+  /// (another thread may read them).
+  std::atomic<std::uint64_t>* expansions = nullptr;
+  std::atomic<std::uint64_t>* edge_evaluations = nullptr;
+  /// Record the tree of the search from the start into LatticePlan::tree (the last run's,
+  /// when it started over).
+  bool record_tree = false;
+
+  bool watches() const { return is_goal || expansions || edge_evaluations || record_tree; }
+};
+
 struct LatticePlan {
   /// Status and statistics of the search; path keys and cost of the plan (after the
   /// shortcut, when there was one).
   SearchResult search;
+  /// The path's cost before the shortcut (the search's), when solved.
+  double search_cost = 0.0;
+  /// The start's search state (its key: the configuration, and the cost model's move).
+  StateKey start_key = 0;
+  /// LatticePlanHooks::record_tree: the forward search's tree, (child, parent) for every
+  /// valid edge checked (RecordingProblem). When the search from the goal answered, the
+  /// path need not be in it.
+  RecordingProblem::TreeEdges tree;
   std::vector<LatticeConfig> path;            ///< start first; empty unless solved
   std::string message;                        ///< why, for every status but kSolved
   std::optional<PathShortcutStats> shortcut;  ///< when the path was shortcut
@@ -85,11 +124,13 @@ struct ArmReach {
 };
 
 /// Throws std::invalid_argument for misuse: a start or goal configuration with the wrong
-/// joint count or off the lattice's ranges, bad options (shortcut limits included). A start or goal
-/// in collision, or an xy goal out of reach, is an outcome (kInvalidStart / kInvalidGoal) with a
-/// message.
+/// joint count or off the lattice's ranges, bad options (shortcut limits included). A start
+/// or goal in collision, a join in collision, or an xy goal out of reach, is an outcome
+/// (kInvalidStart / kInvalidGoal) with a message. `reach` may be empty (no joints) for cfg
+/// goals and custom goals: then nothing is known of the arm's reach.
 LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const ArmReach& reach,
-                          const LatticeTask& task, const LatticePlannerOptions& options);
+                          const LatticeTask& task, const LatticePlannerOptions& options,
+                          const LatticePlanHooks& hooks = {});
 
 /// One direction's search: the lattice problem, the SearchProblem searched (`problem` or a
 /// wrapper of it: the OMPL planner records the tree and counts), and the start's key.

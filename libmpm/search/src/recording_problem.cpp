@@ -1,8 +1,8 @@
-#include "recording_problem.h"
+#include "mpm/search/recording_problem.h"
 
 #include <algorithm>
 
-namespace mpm::bridge {
+namespace mpm {
 
 RecordingProblem::RecordingProblem(SearchProblem& inner, bool record_tree,
                                    std::atomic<std::uint64_t>& expansions,
@@ -57,4 +57,4 @@ std::size_t RecordingProblem::memoryGrowthBound() const {
   return inner_.memoryGrowthBound() + tree;
 }
 
-}  // namespace mpm::bridge
+}  // namespace mpm

@@ -1,8 +1,8 @@
 #pragma once
-// A SearchProblem that forwards to the lattice problem and watches the search through the
-// calls it makes: it counts expansions and edge evaluations into atomics (read by OMPL's
-// progress properties from another thread while the search runs), can replace the goal test
-// and heuristic (goals the lattice layer does not know), and records the search tree.
+// A SearchProblem that forwards to another and watches the search through the calls it
+// makes: it counts expansions and edge evaluations into atomics (which another thread may
+// read while the search runs: OMPL's progress properties), can replace the goal test and
+// heuristic (goals the inner problem does not know), and records the search tree.
 //
 // The tree: bestFirstSearch checks an edge from -> to right before it makes `from` the
 // parent of `to` (eager: when the edge improves g(to); lazy: when `to` is closed through
@@ -21,7 +21,7 @@
 #include "mpm/search/large_page_allocator.h"
 #include "mpm/search/search_problem.h"
 
-namespace mpm::bridge {
+namespace mpm {
 
 class RecordingProblem : public SearchProblem {
  public:
@@ -63,4 +63,4 @@ class RecordingProblem : public SearchProblem {
   TreeEdges edges_;
 };
 
-}  // namespace mpm::bridge
+}  // namespace mpm
