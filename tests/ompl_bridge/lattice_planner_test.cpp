@@ -283,6 +283,29 @@ TEST_F(LatticePlannerTest, StartsOverFromBothEnds) {
   EXPECT_TRUE(planner_->foundBackward()) << "the task no longer tests the backward way";
   EXPECT_EQ(both, one_way);
 
+  // The exported graph holds the solution path, start to goal, although the tree it
+  // recorded is the forward search's: walk the path's states along the graph's edges.
+  ob::PlannerData data(si);
+  planner_->getPlannerData(data);
+  ASSERT_EQ(data.numStartVertices(), 1u);
+  ASSERT_EQ(data.numGoalVertices(), 1u);
+  const auto& path = *planner_->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+  auto vertexAt = [&](const ob::State* s) {
+    for (unsigned int v = 0; v < data.numVertices(); ++v) {
+      if (si->distance(data.getVertex(v).getState(), s) < 1e-9) return v;
+    }
+    return ob::PlannerData::INVALID_INDEX;
+  };
+  unsigned int at = data.getStartIndex(0);
+  EXPECT_EQ(vertexAt(path.getState(0)), at);
+  for (std::size_t k = 1; k < path.getStateCount(); ++k) {
+    const unsigned int next = vertexAt(path.getState(k));
+    ASSERT_NE(next, ob::PlannerData::INVALID_INDEX) << "state " << k;
+    EXPECT_TRUE(data.edgeExists(at, next)) << "edge " << k - 1 << " -> " << k;
+    at = next;
+  }
+  EXPECT_TRUE(data.isGoalVertex(at));
+
   const LatticePlan core = planAt64Units(scene, start, goal, 200);
   ASSERT_EQ(core.search.status, SearchStatus::kSolved);
   EXPECT_TRUE(core.backward);
