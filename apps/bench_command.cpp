@@ -31,6 +31,7 @@
 #include "mpm/bridge/end_effector_goal_region.h"
 #include "mpm/bridge/lattice_path_cost.h"
 #include "mpm/bridge/state_space.h"
+#include "mpm/bridge/state_validity_checker.h"
 #include "mpm/lattice/lattice.h"
 
 namespace mpm::apps {
@@ -43,7 +44,8 @@ namespace og = ompl::geometric;
 const char kUsage[] =
     "usage: mpm bench [scene options] --tasks FILE --planners LIST --time-limit S [--runs R]\n"
     "                 [--memory-limit MB] [--shard i/N] [--checks-per-step C] [--seed S]\n"
-    "                 [--first N] [--no-report] --out DIR\n"
+    "                 [--first N] [--checker native|mujoco] [--motion-check certified|sampled]\n"
+    "                 [--no-report] --out DIR\n"
     "Runs every planner of LIST on every task of FILE (a task set, or one of the paper's\n"
     ".scen files) with ompl::tools::Benchmark, one OMPL experiment and one log per task, then\n"
     "merges the logs into DIR/results.db with ompl_benchmark_statistics and prints a summary.\n\n"
@@ -54,6 +56,11 @@ const char kUsage[] =
     "  --memory-limit MB   per run (default 8192)\n"
     "  --shard i/N         run only the tasks whose index is i modulo N (0 <= i < N)\n"
     "  --checks-per-step C collision checks per lattice step for every planner (default 8)\n"
+    "  --checker K         every planner's collision checker: native (default: the native\n"
+    "                      planar checker where the model fits it, its answers MuJoCo's;\n"
+    "                      else MuJoCo's) or mujoco\n"
+    "  --motion-check M    certified (default: motions skip states their clearance proves\n"
+    "                      free, the same answers) or sampled (every state checked)\n"
     "  --seed S            OMPL's random seed (default 1)\n"
     "  --first N           only the first N tasks of the set\n"
     "  --no-report         write the logs only (for shards: merge and report afterwards)\n"
@@ -113,8 +120,9 @@ void saveLog(const ompl::tools::Benchmark& benchmark, const fs::path& path) {
 }
 
 int runBench(const std::vector<std::string>& argv) {
-  std::set<std::string> valued = {"tasks", "planners", "time-limit",      "runs", "memory-limit",
-                                  "shard", "out",      "checks-per-step", "seed", "first"};
+  std::set<std::string> valued = {"tasks",        "planners", "time-limit", "runs",
+                                  "memory-limit", "shard",    "out",        "checks-per-step",
+                                  "seed",         "first",    "checker",    "motion-check"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {"no-report"});
   for (const char* required : {"tasks", "planners", "time-limit", "out"}) {
@@ -126,8 +134,17 @@ int runBench(const std::vector<std::string>& argv) {
   }
   const int runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
   const double memory_mb = args.number("memory-limit", 8192.0, 1.0, 1e9);
-  const int checks =
+  bridge::SpaceOptions space;
+  space.checks_per_step =
       static_cast<int>(args.integer("checks-per-step", Lattice::kDefaultChecksPerStep, 1, 1024));
+  const int checks = space.checks_per_step;
+  space.checker = cli::checkerKind(args);
+  try {
+    space.motion_check =
+        bridge::motionCheckFromName(args.text("motion-check").value_or("certified"));
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(std::string("--motion-check: ") + e.what());
+  }
   const auto seed = static_cast<std::uint_fast32_t>(args.integer("seed", 1, 1, 4294967295L));
   const Shard shard = parseShard(args.text("shard"));
   const long first = args.integer("first", -1, 1, 1L << 40);
@@ -151,7 +168,12 @@ int runBench(const std::vector<std::string>& argv) {
   requireCompatible(set, scene->dof(), set.scene.units, tasks_file);
   const int units = set.scene.units;
   const double delta = 2.0 * M_PI / units;
-  const ob::SpaceInformationPtr si = bridge::makeSpaceInformation(scene, checks, units);
+  space.units = units;
+  const ob::SpaceInformationPtr si = bridge::makeSpaceInformation(scene, space);
+  const std::string checker =
+      std::static_pointer_cast<bridge::MujocoStateValidityChecker>(si->getStateValidityChecker())
+          ->checker()
+          .describe();
   const Lattice lattice(units, scene->jointRanges());
   cli::requireOnLattice(set, lattice, tasks_file);
   // Planners are made once here so that a bad parameter fails before any run.
@@ -199,6 +221,9 @@ int runBench(const std::vector<std::string>& argv) {
     benchmark.addExperimentParameter("scene", "VARCHAR", scene->source().describe());
     benchmark.addExperimentParameter("units", "INTEGER", std::to_string(units));
     benchmark.addExperimentParameter("checks_per_step", "INTEGER", std::to_string(checks));
+    benchmark.addExperimentParameter("checker", "VARCHAR", checker);
+    benchmark.addExperimentParameter("motion_check", "VARCHAR",
+                                     bridge::toString(space.motion_check));
     if (task.optimal_cost) {
       benchmark.addExperimentParameter("optimal_cost", "REAL", ompl::toString(*task.optimal_cost));
     }
@@ -218,8 +243,12 @@ int runBench(const std::vector<std::string>& argv) {
     // delta. The simplified path is still in the SimpleSetup when this event runs.
     auto last_graph_states = std::make_shared<long long>(0);  // of the run before
     benchmark.setPostRunEvent(
-        [delta, units, ss, last_graph_states](const ob::PlannerPtr&,
-                                              ompl::tools::Benchmark::RunProperties& run) {
+        [delta, units, checks, checker, ss, last_graph_states](
+            const ob::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
+          // Every run says which checker and resolution it had (the lattice planners say it
+          // themselves, from what they planned with).
+          run.emplace("checker VARCHAR", checker);
+          run.emplace("checks_per_step INTEGER", std::to_string(checks));
           auto states = run.find("graph states INTEGER");
           *last_graph_states = states == run.end() ? 0 : std::stoll(states->second);
           auto length = run.find("solution length REAL");

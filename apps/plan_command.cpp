@@ -27,7 +27,7 @@ const char kUsage[] =
     "                [--units U] [--checks-per-step C] [--cost unit|smooth] [--smoothness c]\n"
     "                [--heuristic prefix|l1] [--escalate-after N] [--one-way] [--no-shortcut]\n"
     "                [--time-limit S] [--max-expansions N] [--memory-limit MB] [--json]\n"
-    "                [--path-out FILE]\n"
+    "                [--checker native|mujoco] [--path-out FILE]\n"
     "Plans on the lattice of joint angles (U steps per turn) from --start to a goal\n"
     "configuration (--goal, radians) or an end-effector point (--goal-xy, metres).\n"
     "Angles are snapped to the nearest lattice value.\n\n"
@@ -35,6 +35,8 @@ const char kUsage[] =
     "  --weight W            heuristic weight >= 1\n"
     "  --units U             lattice steps per full turn, even, >= 4 (default 256)\n"
     "  --checks-per-step C   collision checks per unit move (default 8)\n"
+    "  --checker K           native (default: the native planar checker where the model\n"
+    "                        fits it, its answers MuJoCo's; else MuJoCo's) or mujoco\n"
     "  --cost M              unit (default) or smooth: 1 + c |a - previous a|_1\n"
     "  --smoothness c        c >= 0 for --cost smooth (default 1)\n"
     "  --heuristic H         prefix (default: cfg goals, the joint distance around where\n"
@@ -142,7 +144,8 @@ int runPlan(const std::vector<std::string>& argv) {
   std::set<std::string> valued = {"start",        "goal",       "goal-xy",    "goal-tolerance",
                                   "planner",      "weight",     "units",      "checks-per-step",
                                   "cost",         "smoothness", "time-limit", "max-expansions",
-                                  "memory-limit", "path-out",   "heuristic",  "escalate-after"};
+                                  "memory-limit", "path-out",   "heuristic",  "escalate-after",
+                                  "checker"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {"json", "no-shortcut", "one-way"});
 
@@ -177,6 +180,7 @@ int runPlan(const std::vector<std::string>& argv) {
     throw cli::UsageError("--goal-tolerance applies to --goal-xy only");
   }
 
+  const mujoco::CheckerKind checker_kind = cli::checkerKind(args);
   if (auto out = args.text("path-out")) cli::requireWritable(*out);
 
   const auto scene = mujoco::Scene::load(cli::sceneSource(args));
@@ -205,7 +209,8 @@ int runPlan(const std::vector<std::string>& argv) {
     options.search.max_expansions = static_cast<std::uint64_t>(max_expansions);
   options.search.deadline = deadlineIn(time_limit);
 
-  const std::unique_ptr<ArmChecker> checker = mujoco::makeArmChecker(scene);
+  const mujoco::CheckerChoice checker_choice = mujoco::chooseChecker(*scene, checker_kind);
+  const std::unique_ptr<ArmChecker> checker = mujoco::makeArmChecker(scene, checker_choice.used);
   // --memory-limit bounds the process: what it holds now (MuJoCo's model and data, the
   // libraries) leaves the rest to the search, which never passes its share.
   if (memory_mb > 0) {
@@ -221,6 +226,7 @@ int runPlan(const std::vector<std::string>& argv) {
                                     {"weight", planner.weight},
                                     {"units", units},
                                     {"checks_per_step", checks},
+                                    {"checker", checker_choice.describe()},
                                     {"cost_model", cost.name()},
                                     {"heuristic", heuristic},
                                     {"escalate_after", options.escalation.after},

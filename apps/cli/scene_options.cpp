@@ -39,6 +39,15 @@ Lattice latticeOf(const mujoco::Scene& scene, int units) {
   }
 }
 
+mujoco::CheckerKind checkerKind(const Arguments& args) {
+  const std::string name = args.text("checker").value_or("native");
+  try {
+    return mujoco::checkerKindFromName(name);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--checker: ") + e.what());
+  }
+}
+
 std::string portablePath(const std::string& path) {
   if (path.empty()) return path;
   std::error_code ec;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/arguments.h"
+#include "mpm/mujoco/arm_checker_factory.h"
 #include "mpm/mujoco/scene.h"
 
 namespace mpm::cli {
@@ -20,6 +21,9 @@ mujoco::SceneSource sceneSource(const Arguments& args);
 /// The lattice of the scene's joints at `units` per turn (the value of --units); one that does
 /// not fit a state key is a UsageError naming --units.
 Lattice latticeOf(const mujoco::Scene& scene, int units);
+/// --checker native|mujoco (default native): the collision checker of every planner of the
+/// command (mujoco::CheckerKind); another value is a UsageError naming it.
+mujoco::CheckerKind checkerKind(const Arguments& args);
 /// A path to a shipped scene file as "scenes/..." (the same on every machine and checkout),
 /// any other path as given: how task sets and logs record where a scene came from.
 std::string portablePath(const std::string& path);

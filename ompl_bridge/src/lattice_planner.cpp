@@ -424,6 +424,7 @@ void LatticePlanner::getPlannerData(ob::PlannerData& data) const {
   const SearchStats& stats = plan_.search.stats;
   const SearchStatus status = plan_.search.status;
   data.properties["checker VARCHAR"] = checker_name_;
+  data.properties["checks_per_step INTEGER"] = std::to_string(getChecksPerStep());
   data.properties["expansions INTEGER"] = std::to_string(stats.expansions);
   data.properties["generated INTEGER"] = std::to_string(stats.generated);
   data.properties["edge_evaluations INTEGER"] = std::to_string(stats.edge_evaluations);

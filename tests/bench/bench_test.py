@@ -86,6 +86,36 @@ class Bench(unittest.TestCase):
         self.assertEqual(key(runs(os.path.join(parts, "results.db"))[0]),
                          key(runs(os.path.join(whole, "results.db"))[0]))
 
+    def test_every_planner_runs_at_the_resolution_and_checker_asked(self):
+        # Like for like: the lattice planners plan at --checks-per-step as the OMPL planners'
+        # motion validator checks at it, and every run names the same checker.
+        for checks in (1, 2, 8):
+            for checker in ("native", "mujoco"):
+                out = os.path.join(self.tmp.name, "c%d_%s" % (checks, checker))
+                r = mpm("bench", "--tasks", self.tasks, "--first", "1",
+                        "--planners", "lattice-astar,lattice-wastar,rrtconnect",
+                        "--time-limit", "10", "--checks-per-step", str(checks),
+                        "--checker", checker, "--out", out)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                con = sqlite3.connect(os.path.join(out, "results.db"))
+                rows = con.execute(
+                    "SELECT p.name, p.settings, r.checks_per_step, r.checker, e.checks_per_step, "
+                    "e.checker FROM runs r JOIN experiments e ON r.experimentid = e.id "
+                    "JOIN plannerConfigs p ON r.plannerid = p.id").fetchall()
+                con.close()
+                self.assertEqual(len(rows), 3)
+                for name, settings, run_checks, run_checker, exp_checks, exp_checker in rows:
+                    self.assertEqual(run_checks, checks, name)
+                    self.assertEqual(exp_checks, checks, name)
+                    self.assertEqual(run_checker, checker, name)
+                    self.assertEqual(exp_checker, checker, name)
+                    if "lattice" in name:
+                        self.assertIn("checks_per_step = %d" % checks, settings, name)
+        r = mpm("bench", "--tasks", self.tasks, "--planners", "rrtconnect", "--time-limit", "1",
+                "--checker", "fcl", "--out", os.path.join(self.tmp.name, "fcl"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--checker: unknown collision checker 'fcl'", r.stderr)
+
     def test_bad_input(self):
         out = os.path.join(self.tmp.name, "bad")
         other = os.path.join(self.tmp.name, "other.json")

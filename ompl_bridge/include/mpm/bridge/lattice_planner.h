@@ -75,7 +75,8 @@ class LatticePlanner : public ompl::base::Planner {
   /// The last search's tree (every state reached, an edge from its parent; the start and the
   /// goal marked, with the joins to off-lattice start and goal states) and its statistics as
   /// properties: "checker VARCHAR" (the collision checker the search asked, and why the
-  /// native one was refused if it was), "expansions INTEGER", "generated INTEGER",
+  /// native one was refused if it was), "checks_per_step INTEGER" (what it planned at),
+  /// "expansions INTEGER", "generated INTEGER",
   /// "edge_evaluations INTEGER", "collision_checks INTEGER" (the search's), "lattice_cost REAL" and
   /// "search_cost REAL" (when solved: the path's cost and the search's, before the shortcut),
   /// "shortcut_edge_checks INTEGER", "shortcut_collision_checks INTEGER" and "shortcut_time REAL"
