@@ -6,6 +6,7 @@ add_library(mpm_cli STATIC
   cli/output_file.cpp
   cli/scene_options.cpp
   cli/task_files.cpp
+  cli/tool_main.cpp
   plan_json.cpp)
 target_include_directories(mpm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mpm_cli PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}")
@@ -34,3 +35,5 @@ target_link_libraries(mpm_cli_main PRIVATE mpm_cli mpm_bench mpm::render mpm_war
 # The lattice planners alone on many tasks, for docs/PERFORMANCE.md (not a test).
 add_executable(mpm_lattice_benchmark benchmarks/lattice_benchmark.cpp)
 target_link_libraries(mpm_lattice_benchmark PRIVATE mpm_cli mpm_warnings)
+add_executable(mpm_checker_benchmark benchmarks/checker_benchmark.cpp)
+target_link_libraries(mpm_checker_benchmark PRIVATE mpm_bench mpm_warnings)

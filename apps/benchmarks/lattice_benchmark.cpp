@@ -14,6 +14,7 @@
 #include "cli/exit_codes.h"
 #include "cli/scene_options.h"
 #include "cli/task_files.h"
+#include "cli/tool_main.h"
 #include "mpm/lattice/lattice_planner.h"
 #include "mpm/mujoco/arm_checker_factory.h"
 #include "mpm/mujoco/planar_arm_checker.h"
@@ -225,20 +226,5 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for (const auto& a : args) {
-    if (a == "--help") {
-      std::cout << kUsage << "scene options:\n" << mpm::cli::sceneOptionsUsage();
-      return 0;
-    }
-  }
-  try {
-    return run(args);
-  } catch (const mpm::cli::UsageError& e) {
-    std::cerr << "mpm_lattice_benchmark: " << e.what() << "\n\n" << kUsage;
-    return mpm::cli::kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "mpm_lattice_benchmark: " << e.what() << "\n";
-    return mpm::cli::kExitInputError;
-  }
+  return mpm::cli::toolMain("mpm_lattice_benchmark", kUsage, argc, argv, run);
 }
