@@ -1,4 +1,5 @@
-// OMPL's multi-threaded pRRT with our validity checker and motion validator, its threads
+// OMPL's multi-threaded pRRT, and PRM (which grows its roadmap in one thread while another
+// looks for a solution in it), with our validity checker and motion validator, their threads
 // sharing both, on the default scene's configuration task. The
 // path they return is then checked by an independent, single-threaded MuJoCo checker
 // (mpm::mujoco::replayPlan on its own CollisionChecker) at every state the motion
@@ -12,8 +13,13 @@
 // locked it, and deletes motions whose mutex another thread holds; ThreadSanitizer reports
 // both from inside libompl whatever checker it runs with (docs/RELIABILITY.md).
 #include <gtest/gtest.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/rrt/pRRT.h>
+
+#include <limits>
+#include <string>
 
 #include "bridge_test.h"
 #include "mpm/bridge/motion_validator.h"
@@ -36,6 +42,7 @@ struct Case {
 class ParallelPlannersTest : public test::BridgeTest, public ::testing::WithParamInterface<Case> {
  protected:
   static ob::PlannerPtr make(const Case& c, const ob::SpaceInformationPtr& si) {
+    if (std::string(c.planner) == "PRM") return std::make_shared<og::PRM>(si);
     auto p = std::make_shared<og::pRRT>(si);
     p->setThreadCount(c.threads);
     return p;
@@ -69,6 +76,10 @@ TEST_P(ParallelPlannersTest, FindsAPathThatASingleThreadedCheckFindsFree) {
   og::SimpleSetup ss(si);
   ss.setStartAndGoalStates(state(si, test::kStart), state(si, test::kCfgGoal));
   ss.setPlanner(make(c, si));
+  // The first solution will do: PRM would otherwise improve it until the time limit.
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  ss.setOptimizationObjective(objective);
   ASSERT_TRUE(ss.getPlanner()->getSpecs().multithreaded);
   ASSERT_EQ(ss.solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION) << console_.all();
   const og::PathGeometric& path = ss.getSolutionPath();
@@ -88,7 +99,7 @@ TEST_P(ParallelPlannersTest, FindsAPathThatASingleThreadedCheckFindsFree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, ParallelPlannersTest,
-                         ::testing::Values(Case{"pRRT", 2}, Case{"pRRT", 8}),
+                         ::testing::Values(Case{"pRRT", 2}, Case{"pRRT", 8}, Case{"PRM", 2}),
                          [](const ::testing::TestParamInfo<Case>& p) {
                            return std::string(p.param.planner) + std::to_string(p.param.threads);
                          });
