@@ -8,6 +8,10 @@ add_library(mpm_mujoco STATIC
   src/geometry_3d.cpp
   src/plan_replay.cpp
   src/planar_arm_checker.cpp
+  src/planar_clearance.cpp
+  src/planar_model.cpp
+  src/planar_pairs.cpp
+  src/planar_poses.cpp
   src/primitive_contacts.cpp
   src/scene.cpp)
 add_library(mpm::mujoco ALIAS mpm_mujoco)
