@@ -5,6 +5,7 @@ add_executable(mujoco_tests
   geometric_truth_test.cpp
   geometry_3d_test.cpp
   planar_arm_checker_test.cpp
+  planar_frames_test.cpp
   plan_replay_test.cpp
   prefix_collision_test.cpp
   primitive_contacts_test.cpp

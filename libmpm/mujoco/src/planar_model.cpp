@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 
 namespace mpm::mujoco {
 
+using geometry::dot;
 using geometry::norm;
 using geometry::Vec3;
 using planar::kInfinity;
@@ -40,13 +42,62 @@ int bitCount(std::uint32_t x) {
   return n;
 }
 
-double planarNorm(const double* p) { return std::hypot(p[0], p[1]); }
+double planarNorm(Vec3 p) { return std::hypot(p.x, p.y); }
 
-// Whether the frame is rotated about z only (or, if `flipped_ok`, also turned upside down).
-bool isZRotation(const double* mat, bool flipped_ok = false) {
+// `mat` applied to v.
+Vec3 apply(const double* mat, Vec3 v) {
+  return {mat[0] * v.x + mat[1] * v.y + mat[2] * v.z, mat[3] * v.x + mat[4] * v.y + mat[5] * v.z,
+          mat[6] * v.x + mat[7] * v.y + mat[8] * v.z};
+}
+
+// The frame `mat` (world) in the plane frame.
+void toPlane(const planar::PlaneFrame& plane, const double* mat, double* out) {
+  if (plane.identity) {
+    std::copy(mat, mat + 9, out);
+  } else {
+    mju_mulMatMat(out, plane.rot, mat, 3, 3, 3);
+  }
+}
+
+// The plane frame for hinges about the unit vector n (n.z >= 0): the shortest turn that
+// takes n to z; none if n is z already.
+planar::PlaneFrame planeFrameFor(Vec3 n) {
+  planar::PlaneFrame plane;
+  if (std::abs(n.x) <= kPlanarTolerance && std::abs(n.y) <= kPlanarTolerance) return plane;
+  // Rodrigues: I + [v]x + [v]x^2 / (1 + c), with v = n x z and c = n . z >= 0.
+  const double vx = n.y, vy = -n.x, k = 1.0 / (1.0 + n.z);
+  const double r[9] = {1.0 - k * vy * vy,
+                       k * vx * vy,
+                       vy,
+                       k * vx * vy,
+                       1.0 - k * vx * vx,
+                       -vx,
+                       -vy,
+                       vx,
+                       1.0 - k * (vx * vx + vy * vy)};
+  std::copy(r, r + 9, plane.rot);
+  plane.identity = false;
+  return plane;
+}
+
+// Whether the frame is rotated about z only.
+bool isZRotation(const double* mat) {
   return std::abs(mat[2]) <= kPlanarTolerance && std::abs(mat[5]) <= kPlanarTolerance &&
          std::abs(mat[6]) <= kPlanarTolerance && std::abs(mat[7]) <= kPlanarTolerance &&
-         (flipped_ok ? std::abs(mat[8]) : mat[8]) >= 1.0 - kPlanarTolerance;
+         mat[8] >= 1.0 - kPlanarTolerance;
+}
+
+// The axis of a frame that is z or -z, if the others are horizontal; else -1.
+int verticalAxis(const double* mat) {
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    if (std::abs(mat[6 + k]) >= 1.0 - kPlanarTolerance && std::abs(mat[k]) <= kPlanarTolerance &&
+        std::abs(mat[3 + k]) <= kPlanarTolerance && std::abs(mat[6 + i]) <= kPlanarTolerance &&
+        std::abs(mat[6 + j]) <= kPlanarTolerance) {
+      return k;
+    }
+  }
+  return -1;
 }
 
 // The radius of the largest ball inside a geom of a type MuJoCo collides through libccd.
@@ -95,22 +146,20 @@ std::string objectName(const mjModel* m, mjtObj type, int id, const char* kind) 
 }  // namespace
 
 // An upper bound on the planar distance between joint `joint`'s axis and any point of
-// geom `geom_id`, over all configurations: lengths along the chain (rotations about z keep
-// planar lengths) plus the geom's bounding radius.
-double PlanarArmChecker::Model::reach(const mjModel* m, int geom_id, int joint) const {
-  const int jid = joint;  // arm joint j is MuJoCo joint j (Scene: every joint is an arm joint)
-  const int joint_body = m->jnt_bodyid[jid];
-  double sum = planarNorm(m->jnt_pos + 3 * jid);
-  for (int k = jid + 1; k < m->body_jntadr[joint_body] + m->body_jntnum[joint_body]; ++k) {
-    sum += 2.0 * planarNorm(m->jnt_pos + 3 * k);
+// geom `geom`, over all configurations: lengths along the chain in the plane frame (turns
+// about z keep them) plus the geom's bounding radius.
+double PlanarArmChecker::Model::reach(const mjModel* m, const Geom& geom, int joint) const {
+  // Arm joint j is MuJoCo joint j and joints[j] (Scene: every joint is an arm joint).
+  const int joint_body = m->jnt_bodyid[joint];
+  const Body& first = bodies[body_index[joint_body]];
+  double sum = planarNorm(joints[joint].pos);
+  for (int k = joint + 1; k < first.joint_end; ++k) sum += 2.0 * planarNorm(joints[k].pos);
+  for (int b = m->geom_bodyid[geom.id]; b != joint_body; b = m->body_parentid[b]) {
+    const Body& body = bodies[body_index[b]];
+    sum += planarNorm(body.offset);
+    for (int k = body.joint_begin; k < body.joint_end; ++k) sum += 2.0 * planarNorm(joints[k].pos);
   }
-  for (int b = m->geom_bodyid[geom_id]; b != joint_body; b = m->body_parentid[b]) {
-    sum += planarNorm(m->body_pos + 3 * b);
-    for (int k = m->body_jntadr[b]; k < m->body_jntadr[b] + m->body_jntnum[b]; ++k) {
-      sum += 2.0 * planarNorm(m->jnt_pos + 3 * k);
-    }
-  }
-  return sum + planarNorm(m->geom_pos + 3 * geom_id) + m->geom_rbound[geom_id];
+  return sum + planarNorm(geom.local_pos) + geom.rbound;
 }
 
 bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* why) {
@@ -129,56 +178,93 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
       return fail(why, "the arm's joints are not MuJoCo's joints in order");
     }
   }
-  // Moving bodies: those with a joint on the way to the world body.
+  // The hinges' common axis n (the first joint's) and the plane frame that turns it to z.
+  if (arm.empty()) return fail(why, "the arm has no joints");
+  Vec3 n = (1.0 / norm(vec(d->xaxis))) * vec(d->xaxis);
+  if (n.z < 0.0) n = -1.0 * n;  // pointing up: hinges about -z keep turning the other way
+  const std::string first_joint = objectName(m, mjOBJ_JOINT, 0, "joint");
+  plane = planeFrameFor(n);
+
+  // Moving bodies: those with a joint on the way to the world body. Per body, how its
+  // frame (Body) sits at qpos0: its angle in the plane frame, and whether MuJoCo's
+  // orientation is folded into what it carries (`fold`: MuJoCo's body frame in its frame).
+  struct Rest {
+    double alpha = 0.0;
+    bool folded = false;
+    double fold[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  };
+  std::vector<Rest> rest;
+  auto carried = [&](int body, const double* local) {  // a vector of a body in its frame
+    return body >= 0 && rest[body].folded ? apply(rest[body].fold, vec(local)) : vec(local);
+  };
   body_index.assign(m->nbody, -1);
   for (int b = 1; b < m->nbody; ++b) {
     const int parent = m->body_parentid[b];
     const bool moving = m->body_jntnum[b] > 0 || body_index[parent] >= 0;
     if (!moving) continue;
-    const std::string bname = objectName(m, mjOBJ_BODY, b, "body");
-    if (!isZRotation(d->xmat + 9 * b)) {
-      return fail(why, "body '" + bname + "' is not rotated about the world z axis only");
-    }
     Body body;
     body.parent = body_index[parent];
-    if (body.parent < 0) {
+    const Rest* up = body.parent >= 0 ? &rest[body.parent] : nullptr;
+    if (!up) {
       double rotated[3];
       mju_rotVecMat(rotated, m->body_pos + 3 * b, d->xmat + 9 * parent);
-      body.offset = vec(d->xpos + 3 * parent) + vec(rotated);
-      body.angle = std::atan2(d->xmat[9 * b + 3], d->xmat[9 * b + 0]);
+      body.offset = plane.toPlane(vec(d->xpos + 3 * parent) + vec(rotated));
     } else {
-      const double* quat = m->body_quat + 4 * b;
-      if (std::abs(quat[1]) > kPlanarTolerance || std::abs(quat[2]) > kPlanarTolerance) {
-        return fail(why, "body '" + bname + "' is not rotated about z only in its parent");
-      }
-      body.offset = vec(m->body_pos + 3 * b);
-      body.angle = 2.0 * std::atan2(quat[3], quat[0]);
+      body.offset = carried(body.parent, m->body_pos + 3 * b);
     }
+    double turned[9];  // its orientation at qpos0 in the plane frame
+    toPlane(plane, d->xmat + 9 * b, turned);
+    Rest r;
+    const double* quat = m->body_quat + 4 * b;
+    if (isZRotation(turned)) {
+      r.alpha = std::atan2(turned[3], turned[0]);
+      if (!up) {
+        body.angle = r.alpha;
+      } else if (!up->folded && std::abs(quat[1]) <= kPlanarTolerance &&
+                 std::abs(quat[2]) <= kPlanarTolerance) {
+        body.angle = 2.0 * std::atan2(quat[3], quat[0]);  // as written, not through xmat
+      } else {
+        body.angle = r.alpha - up->alpha;
+      }
+    } else {
+      // Its frame starts as its parent's: fold = Rz(-alpha) turned.
+      r.alpha = up ? up->alpha : 0.0;
+      r.folded = true;
+      body.angle = 0.0;
+      const double c = std::cos(r.alpha), sn = std::sin(r.alpha);
+      const double unturn[9] = {c, sn, 0.0, -sn, c, 0.0, 0.0, 0.0, 1.0};
+      mju_mulMatMat(r.fold, unturn, turned, 3, 3, 3);
+    }
+    rest.push_back(r);
+    body_index[b] = static_cast<int>(bodies.size());
     body.joint_begin = static_cast<int>(joints.size());
     body.offset_joints = false;
     for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
-      const double* axis = m->jnt_axis + 3 * j;
       const std::string jname = objectName(m, mjOBJ_JOINT, j, "joint");
       if (m->jnt_type[j] != mjJNT_HINGE) return fail(why, "joint '" + jname + "' is no hinge");
-      if (std::abs(axis[0]) > kPlanarTolerance || std::abs(axis[1]) > kPlanarTolerance) {
-        return fail(why, "joint '" + jname + "' turns about an axis that is not world z");
+      // At qpos0; every frame then turns about n, which keeps the axes parallel to it.
+      const Vec3 axis = vec(d->xaxis + 3 * j);
+      const Vec3 off = axis - dot(axis, n) * n;
+      if (norm(off) > kPlanarTolerance) {
+        return fail(why, "joint '" + jname +
+                             "' turns about an axis not parallel to that of joint '" + first_joint +
+                             "' (the arm is not planar)");
       }
-      const Vec3 pos = vec(m->jnt_pos + 3 * j);
+      const Vec3 pos = carried(body_index[b], m->jnt_pos + 3 * j);
       body.offset_joints = body.offset_joints || pos.x != 0.0 || pos.y != 0.0;
-      joints.push_back({j, pos, axis[2] > 0 ? 1.0 : -1.0, m->qpos0[m->jnt_qposadr[j]]});
+      joints.push_back({j, pos, dot(axis, n) > 0 ? 1.0 : -1.0, m->qpos0[m->jnt_qposadr[j]]});
     }
     body.joint_end = static_cast<int>(joints.size());
     body.chain = body.parent >= 0 ? bodies[body.parent].chain : 0;
     for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
       body.chain |= std::uint32_t{1} << j;
     }
-    body_index[b] = static_cast<int>(bodies.size());
     bodies.push_back(body);
   }
 
   site_body = body_index[m->site_bodyid[scene.siteId()]];
-  site_pos = vec(m->site_pos + 3 * scene.siteId());
   if (site_body < 0) return fail(why, "the end-effector site does not move with the arm");
+  site_pos = carried(site_body, m->site_pos + 3 * scene.siteId());
 
   // Every geom pair mj_collision could test, in MuJoCo's order within a pair.
   const std::vector<GeomPair> candidates = collisionPairs(m);
@@ -193,12 +279,14 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     geom.body = body_index[m->geom_bodyid[g]];
     std::copy(m->geom_size + 3 * g, m->geom_size + 3 * g + 3, geom.size);
     geom.rbound = m->geom_rbound[g];
-    geom.pos = vec(d->geom_xpos + 3 * g);
-    std::copy(d->geom_xmat + 9 * g, d->geom_xmat + 9 * g + 9, geom.mat);
+    geom.pos = plane.toPlane(vec(d->geom_xpos + 3 * g));
+    toPlane(plane, d->geom_xmat + 9 * g, geom.mat);
+    if (verticalAxis(geom.mat) >= 0) geom.up = verticalAxis(geom.mat);
     double local[9];
     mju_quat2Mat(local, m->geom_quat + 4 * g);
-    geom.local_pos = vec(m->geom_pos + 3 * g);
-    geom.local_axis = {local[2], local[5], local[8]};
+    const double local_axis[3] = {local[2], local[5], local[8]};
+    geom.local_pos = carried(geom.body, m->geom_pos + 3 * g);
+    geom.local_axis = carried(geom.body, local_axis);
     for (int b = m->geom_bodyid[g]; b > 0; b = m->body_parentid[b]) {
       for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
         geom.joints |= std::uint32_t{1} << j;
@@ -215,8 +303,15 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     geoms.push_back(geom);
     return geom_index[g];
   };
-  // A cylinder's axis stays horizontal if it is at qpos0: moving frames turn about z.
-  auto horizontal = [&](int g) { return std::abs(d->geom_xmat[9 * g + 8]) <= kPlanarTolerance; };
+  // A geom's frame and height in the plane frame. A cylinder's axis stays horizontal there if
+  // it is at qpos0: moving frames turn about z.
+  auto frameOf = [&](int g) {
+    std::array<double, 9> mat;
+    toPlane(plane, d->geom_xmat + 9 * g, mat.data());
+    return mat;
+  };
+  auto height = [&](int g) { return plane.toPlane(vec(d->geom_xpos + 3 * g)).z; };
+  auto horizontal = [&](int g) { return std::abs(frameOf(g)[8]) <= kPlanarTolerance; };
   auto describe = [&](int g) {
     return "geom '" + objectName(m, mjOBJ_GEOM, g, "geom") + "' (" + typeName(m->geom_type[g]) +
            (body_index[m->geom_bodyid[g]] >= 0 ? ", moving" : ", fixed") + ")";
@@ -251,18 +346,19 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     } else if (t1 == mjGEOM_PLANE && t2 == mjGEOM_CYLINDER && !moving1) {
       kind = Kind::kPlaneCylinder;
     } else if (t1 == mjGEOM_CYLINDER && t2 == mjGEOM_CYLINDER && horizontal(g1) && horizontal(g2) &&
-               std::abs(d->geom_xpos[3 * g1 + 2] - d->geom_xpos[3 * g2 + 2]) <= kPlanarTolerance) {
+               std::abs(height(g1) - height(g2)) <= kPlanarTolerance) {
       kind = Kind::kCylinderCylinder;
     } else if (t1 == mjGEOM_CYLINDER && t2 == mjGEOM_BOX && !moving2 && horizontal(g1) &&
-               isZRotation(d->geom_xmat + 9 * g2, true)) {
+               verticalAxis(frameOf(g2).data()) >= 0) {
       kind = Kind::kCylinderBox;  // the box's height is checked below, with the band
     } else if (t1 == mjGEOM_CYLINDER || t2 == mjGEOM_CYLINDER) {
       return fail(why, what +
                            " may collide: MuJoCo tests that pair with its general convex "
                            "solver (libccd), which the planar checker replaces only for "
-                           "cylinders against spheres, planes, boxes rotated about z that span "
-                           "the cylinder's height, and cylinders whose axes lie in one "
-                           "horizontal plane (a cylinder's axis must be horizontal for the last "
+                           "cylinders against spheres, planes, boxes with an axis along the "
+                           "hinges that span the cylinder's height along them, and cylinders "
+                           "whose axes lie in one plane perpendicular to the hinges (a "
+                           "cylinder's axis must be perpendicular to the hinges for the last "
                            "two)");
     } else {
       const bool convex = !mjCOLLISIONFUNC[t1][t2] || t1 == mjGEOM_ELLIPSOID ||
@@ -292,12 +388,12 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
       extent = std::max(extent, norm(g.pos) + g.rbound);
       continue;
     }
-    const double* anchor = d->xanchor + 3 * g.root_joint;
-    extent = std::max(extent, norm(vec(anchor)) + reach(m, g.id, g.root_joint) +
-                                  std::abs(g.pos.z - anchor[2]) + g.rbound);
+    const Vec3 anchor = plane.toPlane(vec(d->xanchor + 3 * g.root_joint));
+    extent = std::max(
+        extent, norm(anchor) + reach(m, g, g.root_joint) + std::abs(g.pos.z - anchor.z) + g.rbound);
     for (std::size_t j = 0; j < dof; ++j) {
       if (g.joints & (std::uint32_t{1} << j)) {
-        sweep[j] = std::max(sweep[j], reach(m, g.id, static_cast<int>(j)));
+        sweep[j] = std::max(sweep[j], reach(m, g, static_cast<int>(j)));
       }
     }
   }
@@ -320,8 +416,9 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     }
     if (p.kind == Kind::kCylinderBox) {
       // The 2D reduction needs the box to reach past the cylinder above and below.
-      const double over = std::min(b.pos.z + b.size[2] - (a.pos.z + a.size[0]),
-                                   a.pos.z - a.size[0] - (b.pos.z - b.size[2]));
+      const double half_height = b.size[b.up];
+      const double over = std::min(b.pos.z + half_height - (a.pos.z + a.size[0]),
+                                   a.pos.z - a.size[0] - (b.pos.z - half_height));
       if (!(over > 2.0 * p.tol.band)) {
         return fail(why, describe(a.id) + " and " + describe(b.id) +
                              " may collide, and the box does not span the cylinder's height: "
@@ -344,7 +441,7 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     for (std::size_t j = 0; j < dof; ++j) {
       if (!(p.joints & (std::uint32_t{1} << j))) continue;
       const Geom& moved = (a.joints & (std::uint32_t{1} << j)) ? a : b;
-      p.reach[j] = reach(m, moved.id, static_cast<int>(j));
+      p.reach[j] = reach(m, moved, static_cast<int>(j));
       p.inv_reach[j] = 1.0 / p.reach[j];
       p.min_inv_reach = std::min(p.min_inv_reach, p.inv_reach[j]);
     }
@@ -353,10 +450,10 @@ bool PlanarArmChecker::Model::build(const Scene& scene, mjData* d, std::string* 
     if (one_fixed && p.sphere_filter) {
       const Geom& fixed = a.body < 0 ? a : b;
       const Geom& moving = a.body < 0 ? b : a;
-      const double* anchor = d->xanchor + 3 * moving.root_joint;
-      const double planar = std::hypot(fixed.pos.x - anchor[0], fixed.pos.y - anchor[1]);
+      const Vec3 anchor = plane.toPlane(vec(d->xanchor + 3 * moving.root_joint));
+      const double planar = std::hypot(fixed.pos.x - anchor.x, fixed.pos.y - anchor.y);
       const double vertical = std::abs(fixed.pos.z - moving.pos.z);
-      const double limit = reach(m, moving.id, moving.root_joint) + fixed.rbound + tol.band;
+      const double limit = reach(m, moving, moving.root_joint) + fixed.rbound + tol.band;
       if (planar > limit || vertical > moving.rbound + fixed.rbound + tol.band) continue;
     }
     kept.push_back(std::move(p));

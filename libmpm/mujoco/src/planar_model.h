@@ -37,6 +37,21 @@ inline std::uint64_t bitsOf(double x) {
   return bits;
 }
 
+// The plane frame: the world turned so that the hinges' common axis is z, where every
+// moving frame turns about z and the planar machinery (turns about z, boxes in the xy
+// plane, heights along z) applies. For arms whose hinges turn about world z it is the
+// world itself, bit for bit.
+struct PlaneFrame {
+  double rot[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major: plane = rot world
+  bool identity = true;
+  Vec3 toPlane(Vec3 v) const {
+    if (identity) return v;
+    return {rot[0] * v.x + rot[1] * v.y + rot[2] * v.z, rot[3] * v.x + rot[4] * v.y + rot[5] * v.z,
+            rot[6] * v.x + rot[7] * v.y + rot[8] * v.z};
+  }
+  Vec3 toWorld(Vec3 v) const { return identity ? v : geometry::toFrame(rot, v); }
+};
+
 // Rotation about z by the angle with cosine c and sine s.
 inline Vec3 rotate(double c, double s, Vec3 v) {
   return {c * v.x - s * v.y, s * v.x + c * v.y, v.z};
@@ -51,14 +66,18 @@ struct PlanarArmChecker::Model {
   struct Joint {
     int q;        // index into the configuration
     Vec3 pos;     // anchor in its body's frame
-    double sign;  // the axis is +z or -z
+    double sign;  // the axis is +n or -n (z or -z in the plane frame)
     double q0;    // MuJoCo turns by qpos - qpos0
   };
-  // A body whose pose depends on the configuration, in MuJoCo's (parents first) order.
+  // A body whose pose depends on the configuration, in MuJoCo's (parents first) order. Its
+  // frame is one that turns about z in the plane frame: MuJoCo's body frame where that
+  // turns about n only at qpos0; else MuJoCo's orientation at qpos0 is folded into the
+  // poses of what the body carries (its joints' anchors, geoms, child bodies, the site),
+  // and its frame starts as its parent's. "Its frame" below is that one.
   struct Body {
     int parent;    // index into bodies, or -1 for a fixed parent
-    Vec3 offset;   // fixed parent: origin in world before the joints; else body_pos
-    double angle;  // fixed parent: world angle before the joints; else angle of body_quat
+    Vec3 offset;   // fixed parent: origin (plane frame) before the joints; else in its parent's
+    double angle;  // fixed parent: angle (plane frame) before the joints; else in its parent's
     int joint_begin, joint_end;
     std::uint32_t chain = 0;  // bit j: joint j moves it
     bool offset_joints;       // some joint's anchor is not the body origin
@@ -92,12 +111,13 @@ struct PlanarArmChecker::Model {
     int body;         // index into bodies, or -1: fixed
     Vec3 local_pos;   // moving geoms: pose in the body frame
     Vec3 local_axis;  // ... the geom's z axis
-    Vec3 pos;         // fixed geoms: world pose
+    Vec3 pos;         // pose in the plane frame (at qpos0, of moving geoms)
     double mat[9];
     double size[3];
     double rbound;
     std::uint32_t joints = 0;  // bit j: joint j moves it
     int root_joint = -1;       // the first joint on its chain (its axis never moves)
+    int up = 2;                // a box with an axis along z: which one (its height is along it)
   };
   struct Pair {
     int a = -1, b = -1;  // MuJoCo's order: type(a) <= type(b)
@@ -147,6 +167,7 @@ struct PlanarArmChecker::Model {
   std::vector<double> sweep;  // per joint
   int site_body = -1;
   Vec3 site_pos;
+  planar::PlaneFrame plane;  // the world turned to take the hinges' axis to z
   Tolerance tol;
 
   // Builds the model, using `d` (the scene's data, any state); false (and why) if the
@@ -170,7 +191,7 @@ struct PlanarArmChecker::Model {
     if (why) *why = reason;
     return false;
   }
-  double reach(const mjModel* m, int geom_id, int joint) const;
+  double reach(const mjModel* m, const Geom& geom, int joint) const;
 };
 
 }  // namespace mpm::mujoco

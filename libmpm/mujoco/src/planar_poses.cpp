@@ -107,10 +107,12 @@ const geometry::Rectangle& PlanarArmChecker::Model::outline(Pose& pose, int g) c
   if (placed.outline_stale) {
     const Geom& geom = geoms[g];
     const Vec3 c = placed.center;
-    placed.outline =
-        geom.type == mjGEOM_CYLINDER
-            ? contact::cylinderShadow(c, placed.axis, geom.size[1], geom.size[0])
-            : geometry::Rectangle{c.x, c.y, geom.mat[0], geom.mat[3], geom.size[0], geom.size[1]};
+    if (geom.type == mjGEOM_CYLINDER) {
+      placed.outline = contact::cylinderShadow(c, placed.axis, geom.size[1], geom.size[0]);
+    } else {  // a box with an axis along z: its other two span the outline
+      const int u = (geom.up + 1) % 3, v = (geom.up + 2) % 3;
+      placed.outline = {c.x, c.y, geom.mat[u], geom.mat[3 + u], geom.size[u], geom.size[v]};
+    }
     placed.outline_stale = false;
   }
   return placed.outline;
@@ -120,7 +122,8 @@ std::array<double, 3> PlanarArmChecker::endEffector(const double* q) {
   computeFrames(q, 0);
   const int b = model_->site_body;
   const Pose::Frame& frame = pose_->frames[b];
-  const Vec3 p = frame.origin + rotate(frame.cos, frame.sin, model_->site_pos);
+  const Vec3 p =
+      model_->plane.toWorld(frame.origin + rotate(frame.cos, frame.sin, model_->site_pos));
   return {p.x, p.y, p.z};
 }
 

@@ -3,8 +3,11 @@
 // MuJoCo per query. The model is read once: the collision geoms of the arm's bodies with
 // their poses in the body frames, the geoms that never move (obstacles), and every geom
 // pair MuJoCo 2.2.2's mj_collision could test, through its own filters (contype and
-// conaffinity, same weld body, parent-child, <exclude>, <pair>, the collision mode). A
-// query then runs planar forward kinematics (every hinge turns about world z) and, for each
+// conaffinity, same weld body, parent-child, <exclude>, <pair>, the collision mode). All
+// of it is expressed in the plane frame, the world turned so that the hinges' common axis
+// n is z, with each moving body represented by a frame that turns about z only (its
+// MuJoCo orientation at qpos0 folded into the poses of what it carries). A query then
+// runs planar forward kinematics (every hinge turns about z there) and, for each
 // pair, MuJoCo's bounding-sphere filter and the contact condition of MuJoCo's own pair
 // function (see primitive_contacts.h); for a capsule and a box, CollisionChecker's
 // condition, the exact geometry's (mjc_CapsuleBox misses some capsules that pass through a
@@ -19,8 +22,9 @@
 // isColliding() equals CollisionChecker::isColliding() on every configuration;
 // tests/mujoco/planar_arm_checker_test.cpp checks that.
 //
-// Supported (supports() says why not): hinges whose axes are world z in every configuration
-// (all moving frames rotated about z only), moving collision geoms that are spheres,
+// Supported (supports() says why not): chains of hinges whose axes are all parallel at
+// qpos0 (to any one world direction n, each about +n or -n; then in every configuration),
+// whatever the body frames, joint anchors and geom poses; moving collision geoms that are spheres,
 // capsules or cylinders, fixed ones that are spheres, capsules, boxes (any orientation),
 // planes or cylinders, zero contact margins, no user contact-filter callback. MuJoCo
 // collides cylinders (except with planes) through its general convex solver (libccd MPR),
@@ -28,10 +32,11 @@
 // opt.mpr_tolerance of touching (primitive_contacts.h): for those pairs the checker
 // decides on the exact geometry outside a band that covers that, and asks MuJoCo inside
 // it. It covers the cylinder pairs of planar arms: cylinders against spheres and planes;
-// a cylinder with a horizontal axis against a box rotated about z that spans its height,
-// and against another such cylinder at the same height (both exactly reduced to
-// rectangles in the plane). Others (a cylinder against a capsule, a tilted box, a tilted
-// cylinder; ellipsoids, meshes) are not supported: the scene uses CollisionChecker (see
+// a cylinder whose axis is perpendicular to n against a box with an axis along n that
+// spans its height along n, and against another such cylinder at the same height (both
+// exactly reduced to rectangles in the plane). ("Horizontal", "height" and "z" elsewhere
+// in this checker are in the plane frame.) Others (a cylinder against a capsule, a tilted box, a
+// tilted cylinder; ellipsoids, meshes) are not supported: the scene uses CollisionChecker (see
 // arm_checker_factory.h).
 //
 // It also bounds distances to contact (clearance(), jointClearance()): exact distances
