@@ -286,6 +286,34 @@ def robot_xml(n, link_type, length=None, suffix=""):
     return "".join(lines)
 
 
+def rotated_robot_xml(n, link_type):
+    """The arm of robot_xml(n, link_type) written with rotated body frames, as MJCF arms often
+    are: each body turned by 90 degrees about y, so that its z axis runs along the link (world
+    x at q = 0), the hinges about its -x axis (world z), the links by size along their z axes.
+    The same kinematics and geometry; the planar checker must see through the frames."""
+    length = TOTAL_REACH / n
+    text = robot_xml(n, link_type)
+    text = text.replace('<mujoco model="arm%d_cylinder">' % n if link_type == "cylinder"
+                        else '<mujoco model="arm%d">' % n,
+                        '<mujoco model="arm%d%s_rotated">'
+                        % (n, "_cylinder" if link_type == "cylinder" else ""))
+    text = text.replace("in the plane z = %s. -->" % fmt(ARM_PLANE_Z),
+                        "in the plane z = %s, written with rotated body frames. -->"
+                        % fmt(ARM_PLANE_Z))
+    text = text.replace('<body name="link1" pos="0 0 %s">' % fmt(ARM_PLANE_Z),
+                        '<body name="link1" pos="0 0 %s" euler="0 90 0">' % fmt(ARM_PLANE_Z))
+    for k in range(2, n + 1):
+        text = text.replace('<body name="link%d" pos="%s 0 0">' % (k, fmt(length)),
+                            '<body name="link%d" pos="0 0 %s">' % (k, fmt(length)))
+    text = text.replace('type="hinge" axis="0 0 1"', 'type="hinge" axis="-1 0 0"')
+    text = text.replace('fromto="0 0 0 %s 0 0" size="%s"' % (fmt(length), fmt(LINK_RADIUS)),
+                        'size="%s %s" pos="0 0 %s"' % (fmt(LINK_RADIUS), fmt(length / 2),
+                                                     fmt(length / 2)))
+    text = text.replace('<site name="ee" pos="%s 0 0"' % fmt(length),
+                        '<site name="ee" pos="0 0 %s"' % fmt(length))
+    return text
+
+
 def scene_xml(model, robot, map_name, description):
     return "".join([
         HEADER,
@@ -308,6 +336,8 @@ def all_files():
     # The paper's implementation used 3 x 0.66, not 3 x 2/3: its 3-link task file has
     # configurations that sink up to 1 cm into obstacles with 2/3, none with 0.66.
     files["robots/arm3_cylinder_paper.xml"] = robot_xml(3, "cylinder", 0.66, "_paper")
+    # arm2_cylinder written with rotated frames, to check (and benchmark) like for like.
+    files["robots/arm2_cylinder_rotated.xml"] = rotated_robot_xml(2, "cylinder")
     for name, make, description in MAPS:
         obstacles = make()
         for obstacle in obstacles:  # the paper's maps keep the base free, too

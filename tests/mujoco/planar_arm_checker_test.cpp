@@ -40,8 +40,8 @@ namespace mpm::mujoco {
 namespace {
 
 using test::compareAt;
-using test::expectClearancesAreLowerBounds;
 using test::compareNearBoundaries;
+using test::expectClearancesAreLowerBounds;
 using test::expectEqual;
 using test::expectSameAnswersAsMujoco;
 using test::randomConfiguration;
@@ -178,8 +178,9 @@ std::vector<ShippedCase> shippedCases() {
 INSTANTIATE_TEST_SUITE_P(Capsules, ShippedScenes, ::testing::ValuesIn(shippedCases()),
                          [](const auto& p) { return p.param.robot + "_" + p.param.map; });
 
-const char* const kCylinderRobots[] = {"arm2_cylinder", "arm3_cylinder", "arm3_cylinder_paper",
-                                       "arm4_cylinder"};
+// arm2_cylinder_rotated: arm2_cylinder written with rotated body frames.
+const char* const kCylinderRobots[] = {"arm2_cylinder", "arm2_cylinder_rotated", "arm3_cylinder",
+                                       "arm3_cylinder_paper", "arm4_cylinder"};
 
 std::vector<ShippedCase> cylinderCases() {
   std::vector<ShippedCase> cases;
@@ -903,6 +904,7 @@ TEST_P(PaperTasks, SamePlansAsMujoco) {
 INSTANTIATE_TEST_SUITE_P(
     Cylinders, PaperTasks,
     ::testing::Values(PaperCase{"arm2_cylinder", "4_hard.scen", {0}},
+                      PaperCase{"arm2_cylinder_rotated", "4_hard.scen", {0, 1}},
                       PaperCase{"arm2_cylinder", "4_2-dof_pos_hard.scen", {0}},
                       PaperCase{"arm3_cylinder_paper", "3-dof_hard.scen", {6, 21, 29}}),
     [](const auto& p) {

@@ -256,6 +256,10 @@ void expectArm(const mjModel* m, const ArmSpec& spec) {
   ASSERT_EQ(m->njnt, n);
   ASSERT_EQ(m->nq, n);
   ASSERT_EQ(m->nv, n);
+  // Positions and axes in world coordinates at q = 0: a robot may write them in rotated
+  // body frames (the *_rotated files).
+  DataPtr d(mj_makeData(m));
+  mj_kinematics(m, d.get());
   int parent = 0;  // the world body
   for (int k = 1; k <= n; ++k) {
     const std::string link = "link" + std::to_string(k);
@@ -263,8 +267,8 @@ void expectArm(const mjModel* m, const ArmSpec& spec) {
     const int body = mj_name2id(m, mjOBJ_BODY, link.c_str());
     ASSERT_GE(body, 0);
     EXPECT_EQ(m->body_parentid[body], parent);
-    const double expected_pos[3] = {k == 1 ? 0.0 : length, 0.0, k == 1 ? kArmPlaneZ : 0.0};
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(m->body_pos[3 * body + i], expected_pos[i], kTol);
+    const double expected_pos[3] = {(k - 1) * length, 0.0, kArmPlaneZ};
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(d->xpos[3 * body + i], expected_pos[i], kTol);
 
     const int joint = mj_name2id(m, mjOBJ_JOINT, ("joint" + std::to_string(k)).c_str());
     ASSERT_GE(joint, 0);
@@ -274,8 +278,8 @@ void expectArm(const mjModel* m, const ArmSpec& spec) {
     EXPECT_EQ(m->jnt_qposadr[joint], k - 1);
     const double expected_axis[3] = {0, 0, 1};
     for (int i = 0; i < 3; ++i) {
-      EXPECT_NEAR(m->jnt_axis[3 * joint + i], expected_axis[i], kTol);
-      EXPECT_NEAR(m->jnt_pos[3 * joint + i], 0.0, kTol);
+      EXPECT_NEAR(d->xaxis[3 * joint + i], expected_axis[i], kTol);
+      EXPECT_NEAR(d->xanchor[3 * joint + i], expected_pos[i], kTol);  // at the body origin
     }
     if (k == 1) {
       EXPECT_EQ(m->jnt_limited[joint], 0) << "joint 1 wraps around";
@@ -291,6 +295,13 @@ void expectArm(const mjModel* m, const ArmSpec& spec) {
     EXPECT_EQ(m->geom_type[geom], spec.cylinder ? mjGEOM_CYLINDER : mjGEOM_CAPSULE);
     EXPECT_NEAR(m->geom_size[3 * geom], kLinkRadius, kTol);
     EXPECT_NEAR(m->geom_size[3 * geom + 1], length / 2, kTol);  // fromto gives half-length
+    // The link runs from its joint along world x at q = 0.
+    const double center[3] = {expected_pos[0] + length / 2, 0.0, kArmPlaneZ};
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(d->geom_xpos[3 * geom + i], center[i], kTol);
+      // The geom's z axis along x (either sense: fromto points it from the end to the start).
+      EXPECT_NEAR(std::abs(d->geom_xmat[9 * geom + 3 * i + 2]), i == 0 ? 1.0 : 0.0, kTol);
+    }
     EXPECT_NE(m->geom_contype[geom], 0);
     EXPECT_NE(m->geom_conaffinity[geom], 0);
     parent = body;
@@ -649,9 +660,9 @@ TEST(SceneFiles, ShipsTheDocumentedFiles) {
        {"default.xml", "arm3_experiment.xml", "arm4_experiment.xml", "robots/arm2.xml",
         "robots/arm3.xml", "robots/arm4.xml", "robots/arm2_cylinder.xml",
         "robots/arm3_cylinder.xml", "robots/arm4_cylinder.xml", "robots/arm3_cylinder_paper.xml",
-        "maps/experiment.xml", "maps/experiment_first.xml", "maps/empty.xml", "maps/table.xml",
-        "maps/balls_near.xml", "maps/balls_far.xml", "maps/random_balls.xml",
-        "maps/random_boxes.xml"}) {
+        "robots/arm2_cylinder_rotated.xml", "maps/experiment.xml", "maps/experiment_first.xml",
+        "maps/empty.xml", "maps/table.xml", "maps/balls_near.xml", "maps/balls_far.xml",
+        "maps/random_balls.xml", "maps/random_boxes.xml"}) {
     EXPECT_EQ(found.count(rel), 1u) << rel;
   }
   for (const SceneFile& f : allSceneFiles()) {
