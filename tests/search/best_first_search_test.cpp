@@ -1154,6 +1154,64 @@ TEST(ResumableSearch, SlicesMakeTheSameSearchAsOneRun) {
   EXPECT_GT(sliced, 100) << "the instances were too small to be sliced: a useless test";
 }
 
+/// Forwards to a problem, but answers the `at`-th heuristic query (1: the first; 0: none)
+/// with kHeuristicStopped, as a heuristic whose own table search was stopped does.
+class StoppedHeuristic : public SearchProblem {
+ public:
+  StoppedHeuristic(SearchProblem& inner, std::uint64_t at) : inner_(inner), at_(at) {}
+  void successors(StateKey state, std::vector<Successor>& out) override {
+    inner_.successors(state, out);
+  }
+  bool isEdgeValid(StateKey from, StateKey to) override { return inner_.isEdgeValid(from, to); }
+  bool isGoal(StateKey state) override { return inner_.isGoal(state); }
+  double heuristic(StateKey state) override {
+    return ++calls_ == at_ ? kHeuristicStopped : inner_.heuristic(state);
+  }
+  std::uint64_t calls() const { return calls_; }
+
+ private:
+  SearchProblem& inner_;
+  std::uint64_t at_;
+  std::uint64_t calls_ = 0;
+};
+
+// A stopped heuristic ends the search with kTimeout before anything of that expansion is
+// pushed or checked, and the next run makes the expansion again: the same search as one
+// never stopped, whichever query it was (the start's included).
+TEST(ResumableSearch, AStoppedHeuristicTimesOutAndTheNextRunGoesOn) {
+  int stopped = 0;
+  for (int i = 0; i < 60; ++i) {
+    Instance instance = makeInstance(i);
+    SCOPED_TRACE(instance.description);
+    for (bool lazy : {false, true}) {
+      SearchOptions options;
+      options.lazy = lazy;
+      StoppedHeuristic never(*instance.problem, 0);
+      const SearchResult whole = bestFirstSearch(never, instance.start, options);
+      for (std::uint64_t at :
+           {std::uint64_t{1}, std::uint64_t{2}, never.calls() / 2, never.calls()}) {
+        if (at == 0 || at > never.calls()) continue;
+        StoppedHeuristic problem(*instance.problem, at);
+        ResumableSearch search(problem, instance.start, options);
+        const std::uint64_t kNoLimit = std::numeric_limits<std::uint64_t>::max();
+        const SearchResult first = search.run(kNoLimit, kNoLimit);
+        ASSERT_EQ(first.status, SearchStatus::kTimeout) << "stopped at query " << at;
+        EXPECT_TRUE(first.path.empty());
+        EXPECT_LE(first.stats.expansions, whole.stats.expansions);
+        if (at == 1) {
+          EXPECT_EQ(first.stats.expansions, 0u);
+          EXPECT_EQ(first.stats.generated, 0u) << "the start was pushed with no heuristic";
+        }
+        ++stopped;
+        test::expectSameSearch(search.run(kNoLimit, kNoLimit), whole);
+        // The expansion's queries up to the stopped one are asked again.
+        EXPECT_GT(problem.calls(), never.calls());
+      }
+    }
+  }
+  EXPECT_GT(stopped, 300);
+}
+
 TEST(ResumableSearch, StopsAtTheLimitsItIsGivenAndGoesOn) {
   GridProblem grid = bigOpenGrid();
   SearchOptions options;

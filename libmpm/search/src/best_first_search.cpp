@@ -59,10 +59,10 @@ void validateOptions(const SearchOptions& options) {
   }
 }
 
-/// The options' deadline read every kStopPollInterval calls; empty without one.
-std::function<bool()> pollDeadline(const SearchOptions& options) {
+/// The options' deadline read every `interval`-th call; empty without one.
+std::function<bool()> pollDeadline(const SearchOptions& options, unsigned interval) {
   if (!options.deadline) return {};
-  return pollEvery(kStopPollInterval, [d = *options.deadline] { return Clock::now() >= d; });
+  return pollEvery(interval, [d = *options.deadline] { return Clock::now() >= d; });
 }
 
 }  // namespace
@@ -91,6 +91,7 @@ class ResumableSearch::Search {
     open_.reserve(kInitialStates);
     successors_.reserve(64);
     successor_nodes_.reserve(64);
+    successor_h_.reserve(64);
   }
 
   SearchResult run(std::uint64_t max_expansions, std::uint64_t max_memory_bytes) {
@@ -129,11 +130,14 @@ class ResumableSearch::Search {
  private:
   SearchStatus loop() {
     if (!started_) {
-      started_ = true;
       const std::uint32_t s = table_.findOrInsert(
           start_, table_.byIndex() ? problem_.stateIndex(start_) : kNoStateIndex);
+      // The first heuristic is often the costliest: a table built towards the start.
+      const double h = problem_.heuristic(start_);
+      if (std::isnan(h)) return SearchStatus::kTimeout;  // kHeuristicStopped: start again
+      started_ = true;
       table_[s].g = 0.0;
-      push(OpenEntry{options_.weight * problem_.heuristic(start_), 0.0, 0, s, kNoNode});
+      push(OpenEntry{options_.weight * h, 0.0, 0, s, kNoNode});
       stats_.max_open = 1;  // later sizes are sampled after each expansion, the only growth
     }
 
@@ -173,7 +177,7 @@ class ResumableSearch::Search {
       if (options_.stop && options_.stop()) return SearchStatus::kTimeout;
       if (pastDeadline()) return SearchStatus::kTimeout;
       if (growth < kTimedGrowthBytes || !options_.deadline) {
-        if (!expand(state, key)) return SearchStatus::kMemoryLimit;
+        if (const Expansion e = expand(state, key); e != Expansion::kDone) return statusOf(e);
         pending_ = kNoNode;
         continue;
       }
@@ -191,7 +195,7 @@ class ResumableSearch::Search {
         return SearchStatus::kTimeout;
       }
       const Parts held_parts = partBytes();
-      if (!expand(state, key)) return SearchStatus::kMemoryLimit;
+      if (const Expansion e = expand(state, key); e != Expansion::kDone) return statusOf(e);
       pending_ = kNoNode;
       calibrate(held_parts, Clock::now() - before);
     }
@@ -261,9 +265,15 @@ class ResumableSearch::Search {
     return false;
   }
 
-  /// Generates the successors of the closed `state`, whose key is `key`; false if the table
-  /// of states is full.
-  bool expand(std::uint32_t state, StateKey key) {
+  /// How an expansion ended: done, or not made at all (the state stays pending_, and is
+  /// expanded first by the next run).
+  enum class Expansion { kDone, kTableFull, kStopped };
+  static SearchStatus statusOf(Expansion e) {
+    return e == Expansion::kTableFull ? SearchStatus::kMemoryLimit : SearchStatus::kTimeout;
+  }
+
+  /// Generates the successors of the closed `state`, whose key is `key`.
+  Expansion expand(std::uint32_t state, StateKey key) {
     const double g = table_[state].g;
     // The node popped next, unless a successor takes its place (one time in five on a
     // 4-link lattice), is loaded meanwhile: the nodes there far outgrow the cache, and the
@@ -271,7 +281,7 @@ class ResumableSearch::Search {
     if (!open_.empty()) table_.prefetchNode(open_.topState());
     successors_.clear();
     problem_.successors(key, successors_);
-    if (successors_.size() > StateTable::kMaxRecords - table_.size()) return false;
+    if (successors_.size() > StateTable::kMaxRecords - table_.size()) return Expansion::kTableFull;
     ++stats_.expansions;
 
     for (const Successor& s : successors_) table_.prefetch(s.state, s.index);
@@ -297,32 +307,47 @@ class ResumableSearch::Search {
     // states): keep the cheaper, so the edge is checked at most once.
     if (duplicates) mergeDuplicates();
 
-    // Pass 2: push.
+    // Pass 2: the heuristics, all before anything is pushed or checked, so that a stopped
+    // one (kHeuristicStopped) leaves the search as it was before this expansion, except for
+    // the states pass 1 added, with no g yet, which the next run finds again. Lazy: every
+    // candidate is kept, a more expensive one being the fallback if a cheaper one's edge
+    // turns out invalid. Eager: only an edge that lowers g(succ) is worth its heuristic and
+    // its check (successors are distinct states by now, so each test stands alone).
+    successor_h_.resize(successors_.size());
     for (std::size_t i = 0; i < successors_.size(); ++i) {
       const std::uint32_t n = successor_nodes_[i];
       if (n == kNoNode) continue;
-      SearchNode& node = table_[n];
+      if (!options_.lazy && !(g + successors_[i].cost < table_[n].g)) {
+        successor_nodes_[i] = kNoNode;
+        continue;
+      }
+      const double h = problem_.heuristic(successors_[i].state);
+      if (!(h < kInf)) {
+        if (std::isnan(h)) {
+          --stats_.expansions;  // made again, and counted then, by the next run
+          return Expansion::kStopped;
+        }
+        successor_nodes_[i] = kNoNode;  // admissible h = inf: no way to the goal from there
+        continue;
+      }
+      successor_h_[i] = h;
+    }
+    // Pass 3: check (eager) and push.
+    for (std::size_t i = 0; i < successors_.size(); ++i) {
+      const std::uint32_t n = successor_nodes_[i];
+      if (n == kNoNode) continue;
       const double g_new = g + successors_[i].cost;
-      if (options_.lazy) {
-        // Every candidate is kept: a more expensive one is the fallback if a cheaper one's
-        // edge turns out invalid, so none can be pruned before its edge is known.
-        const double h = problem_.heuristic(successors_[i].state);
-        if (h == kInf) continue;  // admissible h = inf: the goal is unreachable from there
-        push(OpenEntry{g_new + options_.weight * h, g_new, 0, n, state});
-      } else {
-        // Improvement is tested before validity: an edge that cannot lower g(succ) would not
-        // be pushed whatever its validity, so checking it would only waste a collision check.
-        if (!(g_new < node.g)) continue;
-        const double h = problem_.heuristic(successors_[i].state);
-        if (h == kInf) continue;
+      const double f = g_new + options_.weight * successor_h_[i];
+      if (!options_.lazy) {
         if (!edgeValid(key, successors_[i].state)) continue;
+        SearchNode& node = table_[n];
         node.g = g_new;
         node.parent = state;
-        push(OpenEntry{g_new + options_.weight * h, g_new, 0, n, state});
       }
+      push(OpenEntry{f, g_new, 0, n, state});
     }
     stats_.max_open = std::max<std::uint64_t>(stats_.max_open, open_.size());
-    return true;
+    return Expansion::kDone;
   }
 
   void mergeDuplicates() {
@@ -381,7 +406,8 @@ class ResumableSearch::Search {
     const Parts parts = partBytes();
     return parts[kStates] + parts[kOpen] + parts[kProblem] +
            successors_.capacity() * sizeof(Successor) +
-           successor_nodes_.capacity() * sizeof(std::uint32_t);
+           successor_nodes_.capacity() * sizeof(std::uint32_t) +
+           successor_h_.capacity() * sizeof(double);
   }
 
   SearchProblem& problem_;
@@ -396,6 +422,7 @@ class ResumableSearch::Search {
   OpenList open_;
   std::vector<Successor> successors_;  // reused by every expansion
   std::vector<std::uint32_t> successor_nodes_;
+  std::vector<double> successor_h_;  ///< pass 2's heuristics, by successor
   std::uint64_t closed_ = 0;
   std::uint32_t goal_ = kNoNode;
   unsigned deadline_polls_ = 0;
@@ -419,8 +446,8 @@ std::chrono::steady_clock::time_point deadlineIn(double seconds,
   return from + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
-std::function<bool()> stopOrDeadline(const SearchOptions& options) {
-  std::function<bool()> past = pollDeadline(options);
+std::function<bool()> stopOrDeadline(const SearchOptions& options, unsigned interval) {
+  std::function<bool()> past = pollDeadline(options, interval);
   return [stop = options.stop, past]() mutable { return (stop && stop()) || (past && past()); };
 }
 

@@ -18,7 +18,8 @@
 //
 // Termination: `stop` is polled before every expansion, a deadline (SearchOptions::deadline)
 // kept even across the reallocations of large containers; limits on expansions and on the
-// bytes held by the search's containers end the search with their own status.
+// bytes held by the search's containers end the search with their own status. A heuristic
+// stopped by the problem's own callback (kHeuristicStopped) ends it with kTimeout too.
 
 #include <chrono>
 #include <cstdint>
@@ -56,16 +57,19 @@ struct SearchOptions {
 std::chrono::steady_clock::time_point deadlineIn(
     double seconds, std::chrono::steady_clock::time_point from = std::chrono::steady_clock::now());
 
-/// The options' stop callback and deadline as one callback (the deadline polled every
-/// kStopPollInterval calls), for work after the search under the same limits.
-std::function<bool()> stopOrDeadline(const SearchOptions& options);
-
 /// `stop` asked at the first and then every `interval`-th poll only, and true from its
 /// first true on. For a clock: reading one costs 25-50 ns in a VM, as much as a tenth of a
 /// 2-link expansion, and a time limit need not be honoured to the expansion.
 std::function<bool()> pollEvery(unsigned interval, std::function<bool()> stop);
 /// The interval mpm's planners poll their clocks at: 16 expansions are 15-200 us.
 inline constexpr unsigned kStopPollInterval = 16;
+
+/// The options' stop callback and deadline as one callback (the deadline read at the first
+/// and every `interval`-th call, and true from then on), for work before, inside (a
+/// problem's heuristic tables) or after the search under the same limits. 1 for a caller
+/// that polls only every so much work of its own.
+std::function<bool()> stopOrDeadline(const SearchOptions& options,
+                                     unsigned interval = kStopPollInterval);
 
 /// A best-first search that can stop and go on: each run() continues where the last one
 /// stopped, as if the search had never stopped. Why: the lattice planner searches from both

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace mpm {
@@ -16,6 +17,11 @@ using StateKey = std::uint64_t;
 
 /// No state index (SearchProblem::indexesStates).
 inline constexpr std::uint32_t kNoStateIndex = 0xffffffffu;
+
+/// What SearchProblem::heuristic returns when a stop of the problem's own ended the work
+/// the value needed (a table the heuristic fills as the search asks): no value, rather than
+/// a guess that might overestimate.
+inline constexpr double kHeuristicStopped = std::numeric_limits<double>::quiet_NaN();
 
 /// One outgoing edge, not yet checked for validity.
 struct Successor {
@@ -39,7 +45,10 @@ class SearchProblem {
   virtual bool isGoal(StateKey state) = 0;
 
   /// Estimated cost to the goal. Must be admissible (and, for A*'s optimality without
-  /// re-expansions, consistent): the search relies on it.
+  /// re-expansions, consistent): the search relies on it. kHeuristicStopped (NaN) if the
+  /// problem was told to stop (its own callback) before it knew the value: the search then
+  /// ends with kTimeout, as if its own stop had fired before that expansion, and a later
+  /// run makes the expansion again (ResumableSearch), so no guess is ever pushed.
   virtual double heuristic(StateKey state) = 0;
 
   /// A bound every key of this problem stays below, if it is small (the search then
