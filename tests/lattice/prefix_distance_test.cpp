@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -158,6 +159,46 @@ TEST(PrefixDistance, EqualsBreadthFirstSearchWhateverTheOrderOfQueries) {
     }
     EXPECT_GT(reached, 0);
   }
+}
+
+// Stopped, a query answers kStopped, and the search towards the first cell waits between
+// two cells: asked again, every distance is the breadth-first one, and no cell is checked
+// twice (the very checks of a distance never stopped).
+TEST(PrefixDistance, AStoppedQueryGoesOnWhereItStopped) {
+  std::mt19937 rng(5);
+  const Lattice lattice(12, test::toyJointRanges(4));
+  const std::vector<LatticeConfig> configs = test::allConfigs(lattice);
+  unsigned stops = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    ToyArm arm({0.55, 0.5, 0.5, 0.45}, ToyArm::randomDiscs(rng, 6, 2.0, 0.15, 0.35));
+    const LatticeConfig goal = randomFree(rng, lattice, arm);
+    const std::map<LatticeConfig, int> expected = prefixBreadthFirst(lattice, arm, goal);
+    std::vector<LatticeConfig> asked = configs;
+    std::shuffle(asked.begin(), asked.end(), rng);
+    const unsigned stops_before = stops;
+    PrefixDistance stopped(lattice, arm, goal, 3), never(lattice, arm, goal, 3);
+    unsigned polls = 0;
+    const std::function<bool()> every_other = [&polls] { return ++polls % 2 == 0; };
+    for (const LatticeConfig& c : asked) {
+      LatticeConfig cell = c;
+      cell[3] = 0;
+      const auto it = expected.find(cell);
+      const int want = it == expected.end() ? PrefixDistance::kUnreachable : it->second;
+      int d = stopped.distance(c.data(), every_other);
+      for (int again = 0; d == PrefixDistance::kStopped; ++again) {
+        ASSERT_LT(again, 100);
+        ++stops;
+        d = stopped.distance(c.data(), every_other);
+      }
+      ASSERT_EQ(d, want) << "trial " << trial;
+      ASSERT_EQ(never.distance(c.data()), want);
+    }
+    EXPECT_EQ(stopped.prefixChecks(), never.prefixChecks()) << "trial " << trial;
+    // Polled once per kCellsPerStopPoll cells (of the 2028), and first thing when asked
+    // again after a stop.
+    EXPECT_LE(polls, 2028u / PrefixDistance::kCellsPerStopPoll + (stops - stops_before));
+  }
+  EXPECT_GT(stops, 4u) << "never stopped: a useless test";
 }
 
 // The first query aims the search: on an open lattice it checks the cells on the way to

@@ -161,7 +161,7 @@ bool PrefixDistance::expandNext() {
   return true;
 }
 
-int PrefixDistance::distance(const int* config) {
+int PrefixDistance::distance(const int* config, const std::function<bool()>& stop) {
   const std::uint32_t cell = cellOf(config);
   if (!started_) {
     started_ = true;
@@ -172,7 +172,13 @@ int PrefixDistance::distance(const int* config) {
   }
   // A* with a consistent heuristic: a cell's distance is final when it is closed. A
   // blocked cell is known as such once seen.
-  while (!closed(cell) && dist_[cell] != kBlocked && expandNext()) {
+  while (!closed(cell) && dist_[cell] != kBlocked) {
+    if (until_poll_ == 0) {
+      if (stop && stop()) return kStopped;
+      until_poll_ = kCellsPerStopPoll;
+    }
+    if (!expandNext()) break;
+    --until_poll_;
   }
   return closed(cell) ? dist_[cell] : kUnreachable;
 }

@@ -24,10 +24,17 @@
 // distances are the same whatever the order of the queries. The distance to the start
 // that a search from the goal needs takes the cells the distance to the goal has checked
 // already, and vice versa (shareChecks).
+//
+// Stoppable: the first query can expand much of the small lattice (0.2 s, 2 M checks, on a
+// hard 4-link task), so a query polls a stop callback every kCellsPerStopPoll cells it expands
+// and, once it fires, returns kStopped instead of a distance. The search towards the first
+// cell stops between two cells, where it is still exact, and the next query goes on from
+// there: the same distances as if it had never stopped.
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -39,6 +46,13 @@ namespace mpm {
 class PrefixDistance {
  public:
   static constexpr int kUnreachable = std::numeric_limits<int>::max();
+  /// distance() was stopped before it knew the answer.
+  static constexpr int kStopped = std::numeric_limits<int>::min();
+  /// Cells expanded between two polls of distance()'s stop callback: 256 took 28-36 us on
+  /// arm4_experiment's first three joints (about 270 prefix checks of 0.1 us), so a poll
+  /// that reads the clock (25-50 ns) costs 0.1-0.2 % of the search, and a limit is kept to
+  /// well under a millisecond.
+  static constexpr unsigned kCellsPerStopPoll = 256;
 
   /// Throws std::invalid_argument if `joints` is 0 or more than the lattice's, or `goal`
   /// is not on the lattice. The checker must outlive this object.
@@ -60,8 +74,10 @@ class PrefixDistance {
 
   /// At least how many moves of the first joints() joints every collision-free path from
   /// `config` (dof() values, only the first joints() read) to the goal makes;
-  /// kUnreachable if there is no such path.
-  int distance(const int* config);
+  /// kUnreachable if there is no such path; kStopped if `stop`, polled every
+  /// kCellsPerStopPoll cells expanded (counted over all queries, and first thing when asked
+  /// again after a stop), returned true first.
+  int distance(const int* config, const std::function<bool()>& stop = {});
 
   std::size_t joints() const { return joints_; }
   std::size_t cells() const { return dist_.size(); }
@@ -125,7 +141,8 @@ class PrefixDistance {
   std::vector<std::uint32_t> digit_;   ///< the expanded cell's values less their minimum
   std::vector<double> q_;
   std::uint64_t prefix_checks_ = 0;
-  PrefixDistance* other_ = nullptr;  ///< shareChecks
+  unsigned until_poll_ = kCellsPerStopPoll;  ///< cells to expand before the next poll
+  PrefixDistance* other_ = nullptr;          ///< shareChecks
 };
 
 }  // namespace mpm
