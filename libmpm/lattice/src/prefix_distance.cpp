@@ -1,5 +1,6 @@
 #include "mpm/lattice/prefix_distance.h"
 
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -29,7 +30,10 @@ PrefixDistance::PrefixDistance(const Lattice& lattice, ArmChecker& checker,
       throw std::invalid_argument("a prefix lattice of more than 2^31 cells");
     }
   }
-  dist_.assign(cells, kUnseen);
+  static_assert(~kUnseen == 0, "a zeroed table is all kUnseen");
+  dist_.reset(static_cast<int*>(std::calloc(cells, sizeof(int))));
+  if (!dist_) throw std::bad_alloc();
+  cells_ = cells;
   closed_.assign((cells + 63) / 64, 0);
   digit_.assign(joints, 0);
   target_.assign(joints, 0);
@@ -82,7 +86,7 @@ void PrefixDistance::open(std::uint32_t cell, int f) {
 void PrefixDistance::discover(std::uint32_t cell, int distance, int heuristic) {
   // q_ holds the cell's values: check its links alone (the later joints' values do not
   // matter to them, so they stay 0). The other distance may have checked it already.
-  const int known = other_ ? other_->dist_[cell] : kUnseen;
+  const int known = other_ ? other_->dist(cell) : kUnseen;
   bool blocked;
   if (known != kUnseen) {
     blocked = known == kBlocked;
@@ -91,9 +95,9 @@ void PrefixDistance::discover(std::uint32_t cell, int distance, int heuristic) {
     blocked = checker_.isPrefixColliding(q_.data(), joints_);
   }
   if (blocked) {
-    dist_[cell] = kBlocked;
+    setDist(cell, kBlocked);
   } else {
-    dist_[cell] = distance;
+    setDist(cell, distance);
     open(cell, distance + heuristic);
   }
 }
@@ -129,20 +133,20 @@ bool PrefixDistance::expandNext() {
   closed_[cell / 64] |= std::uint64_t{1} << (cell % 64);
   // The lattice's unit moves (Lattice::applyAction) on cell indices: joint i's value is the
   // cell's digit i in the mixed radix of the joints' sizes.
-  const int next = dist_[cell] + 1;
+  const int next = dist(cell) + 1;
   loadCell(cell);
   const int h = heuristicAtDigits();
   for (std::size_t i = 0; i < joints_; ++i) {
     const std::uint32_t size = size_[i], stride = stride_[i], digit = digit_[i];
     auto visit = [&](std::uint32_t value) {
       const std::uint32_t neighbour = cell + value * stride - digit * stride;
-      const int known = dist_[neighbour];
+      const int known = dist(neighbour);
       const int heuristic = h - jointMoves(i, digit) + jointMoves(i, value);
       if (known == kUnseen) {
         q_[i] = lattice_.toRadians(i, static_cast<int>(value) + lattice_.minIndex(i));
         discover(neighbour, next, heuristic);
       } else if (next < known) {  // free, open (a closed cell's distance is final)
-        dist_[neighbour] = next;
+        setDist(neighbour, next);
         open(neighbour, next + heuristic);
       }
     };
@@ -172,7 +176,7 @@ int PrefixDistance::distance(const int* config, const std::function<bool()>& sto
   }
   // A* with a consistent heuristic: a cell's distance is final when it is closed. A
   // blocked cell is known as such once seen.
-  while (!closed(cell) && dist_[cell] != kBlocked) {
+  while (!closed(cell) && dist(cell) != kBlocked) {
     if (until_poll_ == 0) {
       if (stop && stop()) return kStopped;
       until_poll_ = kCellsPerStopPoll;
@@ -180,7 +184,7 @@ int PrefixDistance::distance(const int* config, const std::function<bool()>& sto
     if (!expandNext()) break;
     --until_poll_;
   }
-  return closed(cell) ? dist_[cell] : kUnreachable;
+  return closed(cell) ? dist(cell) : kUnreachable;
 }
 
 }  // namespace mpm

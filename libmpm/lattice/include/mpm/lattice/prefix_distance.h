@@ -34,8 +34,10 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "mpm/lattice/arm_checker.h"
@@ -80,12 +82,12 @@ class PrefixDistance {
   int distance(const int* config, const std::function<bool()>& stop = {});
 
   std::size_t joints() const { return joints_; }
-  std::size_t cells() const { return dist_.size(); }
+  std::size_t cells() const { return cells_; }
   /// Cells whose prefix was checked so far.
   std::uint64_t prefixChecks() const { return prefix_checks_; }
   /// O(1): a search limited in memory asks at every expansion.
   std::size_t bytes() const {
-    return dist_.capacity() * sizeof(int) + closed_.capacity() * sizeof(std::uint64_t) +
+    return cells_ * sizeof(int) + closed_.capacity() * sizeof(std::uint64_t) +
            buckets_.capacity() * sizeof(buckets_[0]) + open_slots_ * sizeof(std::uint32_t);
   }
 
@@ -96,6 +98,9 @@ class PrefixDistance {
  private:
   static constexpr int kUnseen = -1;
   static constexpr int kBlocked = -2;
+  /// A cell's entry: kUnseen, kBlocked or its distance so far (final once closed).
+  int dist(std::uint32_t cell) const { return ~dist_[cell]; }
+  void setDist(std::uint32_t cell, int value) { dist_[cell] = ~value; }
   std::uint32_t cellOf(const int* config) const;
   /// Sets digit_ and q_ to `cell`'s values.
   void loadCell(std::uint32_t cell);
@@ -125,8 +130,15 @@ class PrefixDistance {
   /// (three divisions were a fifth of a cell's expansion)
   std::vector<std::uint64_t> inverse_;
   std::vector<bool> wraps_;
-  /// per cell: kUnseen, kBlocked or its distance so far (final once closed)
-  std::vector<int> dist_;
+  /// Per cell, its entry's complement (dist()), so that kUnseen is 0 and the table can come
+  /// from calloc: a large block is fresh zeroed pages from the kernel, touched only where the
+  /// search goes. Filling 16.9 M cells with kUnseen took 24 ms (mostly page faults) before
+  /// the first query, where no limit is polled, once per direction.
+  struct Free {
+    void operator()(int* p) const { std::free(p); }
+  };
+  std::unique_ptr<int[], Free> dist_;
+  std::size_t cells_ = 0;
   std::vector<std::uint64_t> closed_;  ///< per cell, a bit
   /// The open cells by f = distance + heuristic, whole numbers: a stack per f (the latest
   /// first, the deeper), a cell listed again when its distance drops (the older listing
