@@ -15,6 +15,7 @@
 #include "lattice_cost_to_go.h"
 #include "mpm/lattice/lattice_planner.h"
 #include "mpm/lattice/lattice_problem.h"
+#include "same_search.h"
 #include "toy_arm.h"
 
 namespace mpm {
@@ -45,6 +46,9 @@ TEST(GoalSetDistance, GoalSetIsTheGoalTestAndTheBoundIsAdmissibleAndConsistent) 
       LatticeProblem problem(lattice, arm, xy, {},
                              maxEndEffectorStep(arm.reachFromJoint(), lattice.delta()));
       ASSERT_NE(problem.goalSetDistance(), nullptr);
+      EXPECT_FALSE(problem.goalSetDistance()->built()) << "built by the first heuristic only";
+      problem.heuristic(problem.startKey(configs[0]));
+      ASSERT_TRUE(problem.goalSetDistance()->built());
       std::vector<bool> goal(configs.size());
       std::size_t goals = 0;
       for (std::size_t i = 0; i < configs.size(); ++i) {
@@ -106,6 +110,72 @@ TEST(GoalSetDistance, SameCostsAsTheStraightDistanceWithFewerExpansions) {
   }
   EXPECT_GT(solved, 5);
   EXPECT_GT(fewer, 0);
+}
+
+// Stopped at any of its polls, build() leaves nothing built, and the next build makes the
+// very tables of one never stopped.
+TEST(GoalSetDistance, AStoppedBuildLeavesNothingAndTheNextIsWhole) {
+  std::mt19937 rng(3);
+  const Lattice lattice(48, test::toyJointRanges(2));
+  const std::vector<LatticeConfig> configs = allConfigs(lattice);
+  ToyArm arm({1.0, 1.0}, ToyArm::randomDiscs(rng, 6, 2.1, 0.15, 0.35));
+  const double step = maxEndEffectorStep(arm.reachFromJoint(), lattice.delta());
+  const auto d = [&](const int* c) {
+    return eeDistance(arm, lattice, LatticeConfig(c, c + 2), 0.8, -0.9);
+  };
+  GoalSetDistance never(lattice, arm, d, 0.1, step, 1 << 18);
+  unsigned polls = 0;
+  ASSERT_TRUE(never.build([&polls] { return ++polls, false; }));
+  // 144 blocks and 48 prefixes by 64 checks, 2352 cells by 4096.
+  EXPECT_GE(polls, 4u);
+  for (unsigned at = 1; at <= polls; ++at) {
+    GoalSetDistance stopped(lattice, arm, d, 0.1, step, 1 << 18);
+    unsigned asked = 0;
+    EXPECT_FALSE(stopped.build([&] { return ++asked == at; })) << "at poll " << at;
+    EXPECT_EQ(asked, at);
+    EXPECT_FALSE(stopped.built());
+    EXPECT_EQ(stopped.bytes(), 0u) << "nothing half-built kept";
+    ASSERT_TRUE(stopped.build());
+    EXPECT_EQ(stopped.goalCells(), never.goalCells());
+    for (const LatticeConfig& c : configs) {
+      ASSERT_EQ(stopped.distance(c.data()), never.distance(c.data()));
+      ASSERT_EQ(stopped.isGoal(c.data()), never.isGoal(c.data()));
+    }
+  }
+}
+
+// The search's stop reaches the goal set's build (the start's heuristic, before the first
+// expansion): kTimeout, nothing built, and the same problem searched again without a stop
+// makes the very search of a fresh one.
+TEST(GoalSetDistance, TheSearchsStopEndsTheBuildWithATimeout) {
+  std::mt19937 rng(4);
+  const Lattice lattice(64, test::toyJointRanges(2));
+  int compared = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    ToyArm arm({1.0, 1.0}, ToyArm::randomDiscs(rng, 6, 2.1, 0.15, 0.35));
+    const double step = maxEndEffectorStep(arm.reachFromJoint(), lattice.delta());
+    std::uniform_real_distribution<double> coord(-1.5, 1.5);
+    const EndEffectorGoal xy{coord(rng), coord(rng), 0.05};
+    const LatticeConfig start = randomFree(rng, lattice, arm);
+    LatticeProblem problem(lattice, arm, xy, {}, step);
+    ASSERT_NE(problem.goalSetDistance(), nullptr);
+    SearchOptions options;
+    unsigned calls = 0;
+    options.stop = [&calls] { return ++calls == 2; };  // the build's second poll
+    const SearchResult r = searchWithEscalation({problem, problem, problem.startKey(start)},
+                                                options, PrefixEscalation{});
+    EXPECT_EQ(r.status, SearchStatus::kTimeout);
+    EXPECT_EQ(r.stats.expansions, 0u);
+    EXPECT_EQ(calls, 2u) << "no poll of the search's own: it never got to an expansion";
+    EXPECT_FALSE(problem.goalSetDistance()->built());
+    EXPECT_FALSE(problem.stop()) << "the stop is lent for the call only";
+
+    LatticeProblem fresh(lattice, arm, xy, {}, step);
+    const SearchResult again = bestFirstSearch(problem, problem.startKey(start), {});
+    test::expectSameSearch(again, bestFirstSearch(fresh, fresh.startKey(start), {}));
+    compared += again.status == SearchStatus::kSolved;
+  }
+  EXPECT_GT(compared, 0);
 }
 
 TEST(GoalSetDistance, LargeLatticesKeepTheStraightDistance) {

@@ -5,10 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <limits>
+#include <optional>
 #include <random>
 
 #include "brute_force.h"
 #include "mpm/lattice/lattice_planner.h"
+#include "same_search.h"
 #include "toy_arm.h"
 
 namespace mpm {
@@ -222,6 +226,131 @@ TEST(PrefixEscalation, LimitsHoldForBothRunsTogether) {
     options.search.max_expansions = kAfter;
     EXPECT_FALSE(planOnLattice(world.lattice, world.arm, world.reach, task, options).escalated);
   });
+}
+
+// The stop and the deadline reach into the heuristic: the wider prefix distance's first
+// query, which no expansion interrupts, is stopped by its own polls of the caller's stop,
+// and the search ends with kTimeout at once. The table is left exact: the same problem,
+// searched again without a stop, makes the very search of a fresh one.
+struct Stoppable {
+  static constexpr int kUnits = 24;  // 3 joints: 24 x 25 x 25 cells, first queries of 100s
+  Lattice lattice{kUnits, test::toyJointRanges(4)};
+  ToyArm arm;
+  double step;
+  explicit Stoppable(std::mt19937& rng)
+      : arm({0.55, 0.5, 0.5, 0.45}, ToyArm::randomDiscs(rng, 6, 2.0, 0.15, 0.35)),
+        step(maxEndEffectorStep(arm.reachFromJoint(), lattice.delta())) {}
+  LatticeProblemOptions problemOptions(std::size_t cells) const {
+    LatticeProblemOptions options;
+    options.checks_per_step = 4;
+    options.prefix_cells = cells;
+    return options;
+  }
+  static PrefixEscalation escalation() {
+    PrefixEscalation e;
+    e.after = kAfter;
+    e.cells = std::size_t{kUnits} * 25 * 25;
+    e.turn = 5;
+    e.fair_share = 2;
+    return e;
+  }
+  /// Polls of a stop that the wider prefix distance's first query from `from` makes.
+  unsigned firstQueryPolls(const LatticeConfig& goal, const LatticeConfig& from) {
+    PrefixDistance wide(lattice, arm, goal, 3);
+    unsigned polls = 0;
+    wide.distance(from.data(), [&polls] { return ++polls, false; });
+    return polls;
+  }
+};
+
+TEST(PrefixEscalation, TheStopEndsTheWiderPrefixDistancesFirstQuery) {
+  std::mt19937 rng(7);
+  int stopped = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    Stoppable world(rng);
+    const LatticeConfig start = randomFree(rng, world.lattice, world.arm);
+    const LatticeConfig goal = randomFree(rng, world.lattice, world.arm);
+    const std::size_t two = std::size_t{Stoppable::kUnits} * 25;
+    LatticeProblem p(world.lattice, world.arm, ConfigurationGoal{goal}, world.problemOptions(two),
+                     world.step);
+    PrefixEscalation escalation = Stoppable::escalation();
+    escalation.both_directions = false;
+    EscalationOutcome outcome;
+    SearchOptions options;
+    const SearchResult whole =
+        searchWithEscalation({p, p, p.startKey(start)}, options, escalation, &outcome);
+    if (!outcome.escalated || world.firstQueryPolls(goal, start) < 2) continue;
+    ++stopped;
+
+    // A stop polled everywhere that never fires changes nothing.
+    LatticeProblem polled(world.lattice, world.arm, ConfigurationGoal{goal},
+                          world.problemOptions(two), world.step);
+    std::uint64_t calls = 0;
+    options.stop = [&calls] { return ++calls, false; };
+    test::expectSameSearch(
+        searchWithEscalation({polled, polled, polled.startKey(start)}, options, escalation), whole);
+    EXPECT_GT(calls, whole.stats.expansions) << "the heuristic polled the stop too";
+
+    // Fires once the wider distance exists: only its own polls can see that before the
+    // second run's first expansion.
+    LatticeProblem q(world.lattice, world.arm, ConfigurationGoal{goal}, world.problemOptions(two),
+                     world.step);
+    options.stop = [&q] { return q.prefixDistance()->joints() == 3; };
+    const SearchResult r =
+        searchWithEscalation({q, q, q.startKey(start)}, options, escalation, &outcome);
+    EXPECT_TRUE(outcome.escalated);
+    EXPECT_EQ(r.status, SearchStatus::kTimeout) << "trial " << trial;
+    EXPECT_EQ(r.stats.expansions, kAfter) << "stopped in the second run's start heuristic";
+    EXPECT_FALSE(q.prefixDistance()->known(start.data())) << "stopped before it knew";
+    EXPECT_FALSE(q.stop()) << "the stop is lent for the call only";
+
+    // The same problem, now with the wider table half-built, searched without a stop.
+    LatticeProblem wide(world.lattice, world.arm, ConfigurationGoal{goal},
+                        world.problemOptions(escalation.cells), world.step);
+    test::expectSameSearch(bestFirstSearch(q, q.startKey(start), SearchOptions{}),
+                           bestFirstSearch(wide, wide.startKey(start), SearchOptions{}));
+  }
+  RecordProperty("stopped", stopped);
+  EXPECT_GT(stopped, 5) << "too few tasks whose first wide query polls: a useless test";
+}
+
+TEST(PrefixEscalation, TheStopEndsTheBackwardPrefixDistancesFirstQuery) {
+  std::mt19937 rng(7);
+  int stopped = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    Stoppable world(rng);
+    const LatticeConfig start = randomFree(rng, world.lattice, world.arm);
+    const LatticeConfig goal = randomFree(rng, world.lattice, world.arm);
+    const std::size_t two = std::size_t{Stoppable::kUnits} * 25;
+    if (world.firstQueryPolls(start, goal) < 2) continue;
+    LatticeProblem p(world.lattice, world.arm, ConfigurationGoal{goal}, world.problemOptions(two),
+                     world.step);
+    std::optional<LatticeProblem> back;
+    const BackwardFactory backward = [&] {
+      back.emplace(world.lattice, world.arm, ConfigurationGoal{start}, world.problemOptions(two),
+                   world.step);
+      return SearchDirection{*back, *back, back->startKey(goal)};
+    };
+    // Fires once the backward search's wider distance has checked cells of its own: in its
+    // first query, the backward search's start heuristic.
+    SearchOptions options;
+    options.stop = [&back] {
+      return back && back->prefixDistance()->joints() == 3 &&
+             back->prefixDistance()->prefixChecks() > 0;
+    };
+    EscalationOutcome outcome;
+    const SearchResult r = searchWithEscalation({p, p, p.startKey(start)}, options,
+                                                Stoppable::escalation(), &outcome, {}, backward);
+    if (!outcome.escalated || r.status == SearchStatus::kSolved) continue;
+    ++stopped;
+    EXPECT_EQ(r.status, SearchStatus::kTimeout) << "trial " << trial;
+    EXPECT_FALSE(outcome.backward);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_FALSE(back->stop()) << "the stop is lent for the call only";
+    EXPECT_FALSE(back->prefixDistance()->known(goal.data())) << "stopped before it knew";
+  }
+  RecordProperty("stopped", stopped);
+  EXPECT_GT(stopped, 5) << "too few tasks stopped in the backward query: a useless test";
 }
 
 TEST(PrefixEscalation, OnlyWhereAWiderPrefixExists) {

@@ -27,10 +27,30 @@ bool GoalSetDistance::fits(const Lattice& lattice, std::size_t max_cells) {
   return true;
 }
 
+class GoalSetDistance::Poll {
+ public:
+  explicit Poll(const std::function<bool()>& stop) : stop_(stop) {}
+  /// Whether to stop: the callback asked at the first and then every `interval`-th call
+  /// (pollEvery's rule, inlined: a cell of the breadth-first search costs tens of ns).
+  bool operator()(unsigned interval) {
+    if (!stopped_ && stop_ && calls_++ % interval == 0) stopped_ = stop_();
+    return stopped_;
+  }
+
+ private:
+  const std::function<bool()>& stop_;
+  std::uint64_t calls_ = 0;
+  bool stopped_ = false;
+};
+
 GoalSetDistance::GoalSetDistance(const Lattice& lattice, ArmChecker& checker,
-                                 const std::function<double(const int*)>& ee_distance,
-                                 double tolerance, double max_step, std::size_t max_cells)
-    : lattice_(lattice) {
+                                 std::function<double(const int*)> ee_distance, double tolerance,
+                                 double max_step, std::size_t max_cells)
+    : lattice_(lattice),
+      checker_(checker),
+      ee_distance_(std::move(ee_distance)),
+      tolerance_(tolerance),
+      max_step_(max_step) {
   if (!fits(lattice, max_cells)) {
     throw std::invalid_argument("a goal-set distance over more than " + std::to_string(max_cells) +
                                 " lattice configurations");
@@ -44,14 +64,28 @@ GoalSetDistance::GoalSetDistance(const Lattice& lattice, ArmChecker& checker,
     size_.push_back(static_cast<std::uint32_t>(lattice.maxIndex(i) - lattice.minIndex(i) + 1));
     cells *= size_.back();
   }
-  goal_.assign(cells, 0);
-  findGoals(ee_distance, tolerance, max_step);
+}
 
-  const std::vector<std::uint8_t> blocked = blockedCells(checker);
+bool GoalSetDistance::build(const std::function<bool()>& stop) {
+  if (built_) return true;
+  Poll poll(stop);
+  std::vector<std::uint8_t> blocked;
+  built_ = findGoals(poll) && blockedCells(blocked, poll) && breadthFirst(blocked, poll);
+  if (!built_) {
+    // Nothing half-built stays: dist_ would call every cell not reached yet unreachable.
+    std::vector<int>().swap(dist_);
+    std::vector<std::uint8_t>().swap(goal_);
+    goal_cells_ = 0;
+  }
+  return built_;
+}
+
+bool GoalSetDistance::breadthFirst(const std::vector<std::uint8_t>& blocked, Poll& poll) {
+  const auto cells = static_cast<std::uint32_t>(goal_.size());
   dist_.assign(cells, kUnreachable);
   // Breadth-first from every free goal cell. The queue keeps each cell's joint values next
   // to it, so that neighbours are found by index arithmetic, not by dividing the index.
-  const std::size_t dof = lattice.dof();
+  const std::size_t dof = lattice_.dof();
   std::vector<std::uint32_t> queue;
   std::vector<std::uint16_t> values;  // dof per queued cell: its joints' offsets from min
   queue.reserve(cells);
@@ -63,15 +97,16 @@ GoalSetDistance::GoalSetDistance(const Lattice& lattice, ArmChecker& checker,
     queue.push_back(c);
     loadCell(c, config.data());
     for (std::size_t i = 0; i < dof; ++i) {
-      values.push_back(static_cast<std::uint16_t>(config[i] - lattice.minIndex(i)));
+      values.push_back(static_cast<std::uint16_t>(config[i] - lattice_.minIndex(i)));
     }
   }
   std::vector<std::uint8_t> wraps(dof);
-  for (std::size_t i = 0; i < dof; ++i) wraps[i] = lattice.joint(i).wraps ? 1 : 0;
+  for (std::size_t i = 0; i < dof; ++i) wraps[i] = lattice_.joint(i).wraps ? 1 : 0;
   values.resize(static_cast<std::size_t>(cells) * dof);  // each cell is queued once at most
   std::size_t tail = queue.size();
   queue.resize(cells);
   for (std::size_t head = 0; head < tail; ++head) {
+    if (poll(kCellsPerStopPoll)) return false;
     const std::uint32_t cell = queue[head];
     const int next_dist = dist_[cell] + 1;
     const std::uint16_t* at = &values[head * dof];
@@ -96,6 +131,7 @@ GoalSetDistance::GoalSetDistance(const Lattice& lattice, ArmChecker& checker,
       }
     }
   }
+  return true;
 }
 
 void GoalSetDistance::loadCell(std::uint32_t cell, int* config) const {
@@ -104,22 +140,28 @@ void GoalSetDistance::loadCell(std::uint32_t cell, int* config) const {
   }
 }
 
-void GoalSetDistance::findGoals(const std::function<double(const int*)>& ee_distance,
-                                double tolerance, double max_step) {
+bool GoalSetDistance::findGoals(Poll& poll) {
+  std::uint32_t cells = 1;
+  for (std::uint32_t size : size_) cells *= size;
+  goal_.assign(cells, 0);
+  goal_cells_ = 0;
   const std::size_t dof = lattice_.dof();
+  const double tolerance = tolerance_;
   // Every configuration of a block is within kBlock / 2 units of its centre on each joint,
   // so its end effector is within dof kBlock / 2 moves of the centre's.
-  const double radius = static_cast<double>(dof) * (kBlock / 2) * max_step;
+  const double radius = static_cast<double>(dof) * (kBlock / 2) * max_step_;
   std::vector<int> blocks(dof), block(dof, 0), centre(dof), config(dof);
   for (std::size_t i = 0; i < dof; ++i)
     blocks[i] = (static_cast<int>(size_[i]) + kBlock - 1) / kBlock;
   while (true) {
+    // A block is one check, or 1 + kBlock^dof where the point may be near.
+    if (poll(kChecksPerStopPoll)) return false;
     for (std::size_t i = 0; i < dof; ++i) {
       centre[i] = lattice_.minIndex(i) +
                   std::min(block[i] * kBlock + kBlock / 2, static_cast<int>(size_[i]) - 1);
     }
     ++distance_calls_;
-    if (ee_distance(centre.data()) - radius <= tolerance + kRoundingMargin) {
+    if (ee_distance_(centre.data()) - radius <= tolerance + kRoundingMargin) {
       // Every configuration of the block, exactly as the goal test decides it.
       std::vector<int> offset(dof, 0);
       while (true) {
@@ -131,7 +173,7 @@ void GoalSetDistance::findGoals(const std::function<double(const int*)>& ee_dist
         }
         if (inside) {
           ++distance_calls_;
-          if (ee_distance(config.data()) <= tolerance) {
+          if (ee_distance_(config.data()) <= tolerance) {
             goal_[cellOf(config.data())] = 1;
             ++goal_cells_;
           }
@@ -143,14 +185,14 @@ void GoalSetDistance::findGoals(const std::function<double(const int*)>& ee_dist
     }
     std::size_t i = 0;
     while (i < dof && ++block[i] == blocks[i]) block[i++] = 0;
-    if (i == dof) break;
+    if (i == dof) return true;
   }
 }
 
-std::vector<std::uint8_t> GoalSetDistance::blockedCells(ArmChecker& checker) {
-  std::vector<std::uint8_t> blocked(goal_.size(), 0);
+bool GoalSetDistance::blockedCells(std::vector<std::uint8_t>& blocked, Poll& poll) {
+  blocked.assign(goal_.size(), 0);
   const std::size_t dof = lattice_.dof();
-  if (dof < 2 || !checker.checksPrefixes()) return blocked;
+  if (dof < 2 || !checker_.checksPrefixes()) return true;
   // The first dof - 1 joints vary fastest (stride 1 upwards), so a cell's prefix is its
   // index modulo the prefix lattice's size.
   const std::size_t k = dof - 1;
@@ -159,15 +201,16 @@ std::vector<std::uint8_t> GoalSetDistance::blockedCells(ArmChecker& checker) {
   std::vector<int> config(dof, 0);
   std::vector<double> q(dof, 0.0);
   for (std::uint32_t p = 0; p < prefixes; ++p) {
+    if (poll(kChecksPerStopPoll)) return false;
     loadCell(p, config.data());
     for (std::size_t i = 0; i < k; ++i) q[i] = lattice_.toRadians(i, config[i]);
     ++prefix_checks_;
-    prefix_blocked[p] = checker.isPrefixColliding(q.data(), k) ? 1 : 0;
+    prefix_blocked[p] = checker_.isPrefixColliding(q.data(), k) ? 1 : 0;
   }
   for (std::size_t c = 0; c < blocked.size(); c += prefixes) {
     std::copy(prefix_blocked.begin(), prefix_blocked.end(), blocked.begin() + c);
   }
-  return blocked;
+  return true;
 }
 
 }  // namespace mpm

@@ -38,6 +38,22 @@ void addRun(SearchStats& total, const SearchStats& run) {
   total.time_edge_checks_ms += run.time_edge_checks_ms;
 }
 
+/// Lends a problem's heuristic the search's limits (LatticeProblem::setStop) while it lives.
+class HeuristicStop {
+ public:
+  HeuristicStop(LatticeProblem& problem, std::function<bool()> stop)
+      : problem_(problem), before_(problem.stop()) {
+    problem_.setStop(std::move(stop));
+  }
+  ~HeuristicStop() { problem_.setStop(std::move(before_)); }
+  HeuristicStop(const HeuristicStop&) = delete;
+  HeuristicStop& operator=(const HeuristicStop&) = delete;
+
+ private:
+  LatticeProblem& problem_;
+  std::function<bool()> before_;
+};
+
 /// The second run of searchWithEscalation with a search from the goal beside the forward
 /// one, in turns (PrefixEscalation).
 SearchResult searchBothWays(const SearchDirection& forward, const SearchDirection& backward,
@@ -112,6 +128,12 @@ SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOp
                                   const BackwardFactory& backward) {
   if (outcome) *outcome = EscalationOutcome{};
   LatticeProblem& problem = forward.problem;
+  // Every stage under the limits, not only the expansions: the heuristic's tables poll
+  // them too (the prefix distance's first query, after the restart below, searched for
+  // up to 0.4 s past a 0.3-s limit). They poll every few hundred cells, so the deadline
+  // is read at every poll.
+  const std::function<bool()> stop = stopOrDeadline(options, 1);
+  const HeuristicStop forward_stop(problem, stop);
   const std::size_t joints = problem.prefixDistance() ? problem.prefixDistance()->joints() : 0;
   const bool can_widen = escalation.after > 0 && escalation.after < options.max_expansions &&
                          problem.prefixDistance() &&
@@ -128,6 +150,13 @@ SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOp
   first.max_expansions = escalation.after;
   SearchResult result = bestFirstSearch(forward.searched, forward.start, first);
   if (result.status != SearchStatus::kExpansionLimit) return result;
+  // The first run's own limit, not the caller's: if the caller's time is up as well, the
+  // answer is the time limit, before the wider tables and the search from the goal are set
+  // up for nothing.
+  if (stop()) {
+    result.status = SearchStatus::kTimeout;
+    return result;
+  }
   if (!problem.widenPrefixHeuristic(escalation.cells)) return result;
   if (outcome) outcome->escalated = true;
   if (on_restart) on_restart();
@@ -135,6 +164,7 @@ SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOp
   const SearchStats before = result.stats;
   if (both) {
     const SearchDirection back = backward();
+    const HeuristicStop backward_stop(back.problem, stop);
     back.problem.widenPrefixHeuristic(escalation.cells);
     // Its distance to the start covers the cells the distance to the goal has checked.
     problem.sharePrefixChecks(back.problem);

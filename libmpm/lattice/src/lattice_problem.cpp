@@ -266,7 +266,8 @@ bool LatticeProblem::isGoal(StateKey state) {
     return lattice_.configurationKey(state) == goal_key_;
   }
   lattice_.decode(state, scratch_.data());
-  if (goal_set_) return goal_set_->isGoal(scratch_.data());  // the same test, tabulated
+  // The same test, tabulated (once the heuristic has built the table).
+  if (goal_set_ && goal_set_->built()) return goal_set_->isGoal(scratch_.data());
   return goalDistance(scratch_.data()) <= std::get<EndEffectorGoal>(goal_).tolerance;
 }
 
@@ -277,14 +278,16 @@ double LatticeProblem::heuristic(StateKey state) {
     int sum = 0;
     std::size_t i = 0;
     if (prefix_) {
-      sum = prefix_->distance(scratch_.data());
+      sum = prefix_->distance(scratch_.data(), stop_);
       if (sum == PrefixDistance::kUnreachable) return std::numeric_limits<double>::infinity();
+      if (sum == PrefixDistance::kStopped) return kHeuristicStopped;
       i = prefix_->joints();
     }
     for (; i < lattice_.dof(); ++i) sum += lattice_.distance(i, scratch_[i], cfg->config[i]);
     return unit * sum;
   }
   if (goal_set_) {
+    if (!goal_set_->build(stop_)) return kHeuristicStopped;
     const int d = goal_set_->distance(scratch_.data());
     if (d == GoalSetDistance::kUnreachable) return std::numeric_limits<double>::infinity();
     return unit * d;

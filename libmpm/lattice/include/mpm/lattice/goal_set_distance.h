@@ -10,10 +10,14 @@
 // both ends are free cells one move apart. It also bounds the plain xy heuristic (d - tol)
 // / max_ee_step from above: each move brings the end effector at most max_ee_step closer.
 //
-// Eager: the goal set is found first (a coarse pass over blocks of configurations skips
-// every block whose centre is too far from the point for any of its configurations to be
-// within the tolerance), then one breadth-first search from all goal cells covers the
-// lattice. For 2 links at 256 units that is 65,536 cells, well under a millisecond.
+// Built whole at once (build()): the goal set is found first (a coarse pass over blocks of
+// configurations skips every block whose centre is too far from the point for any of its
+// configurations to be within the tolerance), then one breadth-first search from all goal
+// cells covers the lattice. For 2 links at 256 units that is 65,536 cells, well under a
+// millisecond; a lattice allowed more cells (LatticeProblemOptions::prefix_cells) takes
+// longer, so build() polls a stop callback and, stopped, leaves nothing half-built behind
+// (the next build() starts over): an unfinished table would call cells it has not reached
+// unreachable.
 
 #include <cstddef>
 #include <cstdint>
@@ -30,23 +34,36 @@ class GoalSetDistance {
  public:
   static constexpr int kUnreachable = std::numeric_limits<int>::max();
 
+  /// Checks between two polls of build()'s stop callback while it finds the goal set and
+  /// the blocked cells (each check a few microseconds), and cells between two polls of its
+  /// breadth-first search (tens of nanoseconds each).
+  static constexpr unsigned kChecksPerStopPoll = 64;
+  static constexpr unsigned kCellsPerStopPoll = 4096;
+
   /// `ee_distance(config)`: the end effector's distance to the goal point, the very function
   /// the goal test compares with `tolerance`; `max_step` bounds how far one unit move moves
   /// the end effector. Throws std::invalid_argument if the lattice has more than
   /// `max_cells` configurations or max_step is not positive. Prefix collisions are used
-  /// when the checker can check prefixes (and the arm has 2 joints or more).
+  /// when the checker can check prefixes (and the arm has 2 joints or more). Builds
+  /// nothing yet: build(). Both functions and the checker must outlive this object.
   GoalSetDistance(const Lattice& lattice, ArmChecker& checker,
-                  const std::function<double(const int*)>& ee_distance, double tolerance,
-                  double max_step, std::size_t max_cells);
+                  std::function<double(const int*)> ee_distance, double tolerance, double max_step,
+                  std::size_t max_cells);
+
+  /// Builds the goal set and the distances, unless built already; false if `stop`, polled
+  /// as above, returned true first (then nothing is built, and the next call starts over).
+  bool build(const std::function<bool()>& stop = {});
+  bool built() const { return built_; }
 
   /// Moves to the nearest goal configuration through unblocked cells; kUnreachable if none.
+  /// Once built.
   int distance(const int* config) const { return dist_[cellOf(config)]; }
-  /// Exactly ee_distance(config) <= tolerance.
+  /// Exactly ee_distance(config) <= tolerance. Once built.
   bool isGoal(const int* config) const { return goal_[cellOf(config)] != 0; }
 
   std::size_t cells() const { return dist_.size(); }
   std::size_t goalCells() const { return goal_cells_; }
-  /// ee_distance calls and prefix checks the construction made.
+  /// ee_distance calls and prefix checks build() made (a stopped build's included).
   std::uint64_t distanceCalls() const { return distance_calls_; }
   std::uint64_t prefixChecks() const { return prefix_checks_; }
   std::size_t bytes() const { return dist_.capacity() * sizeof(int) + goal_.capacity(); }
@@ -62,12 +79,20 @@ class GoalSetDistance {
     }
     return cell;
   }
+  /// Calls a stop callback at every `interval`-th ask only, and true from its first true on.
+  class Poll;
   void loadCell(std::uint32_t cell, int* config) const;
-  void findGoals(const std::function<double(const int*)>& ee_distance, double tolerance,
-                 double max_step);
-  std::vector<std::uint8_t> blockedCells(ArmChecker& checker);
+  /// Each false once stopped.
+  bool findGoals(Poll& poll);
+  bool blockedCells(std::vector<std::uint8_t>& blocked, Poll& poll);
+  bool breadthFirst(const std::vector<std::uint8_t>& blocked, Poll& poll);
 
   const Lattice& lattice_;
+  ArmChecker& checker_;
+  std::function<double(const int*)> ee_distance_;
+  double tolerance_;
+  double max_step_;
+  bool built_ = false;
   std::vector<std::uint32_t> stride_, size_;
   std::vector<int> dist_;
   std::vector<std::uint8_t> goal_;

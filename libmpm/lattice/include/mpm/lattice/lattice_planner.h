@@ -114,7 +114,9 @@ struct EscalationOutcome {
 /// `on_restart` runs before the second run, `backward` (if given, and the problem is
 /// reversible) makes the search from the goal. Limits (expansions, memory, deadline, stop)
 /// hold for all runs together; the result's statistics add up all runs (peaks: the larger,
-/// memory: the sum of what both directions held).
+/// memory: the sum of what both directions held). The stop and the deadline also stop the
+/// heuristics' own searches (LatticeProblem::setStop, lent to both directions' problems
+/// until the call returns): a search they stop ends with kTimeout.
 SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOptions& options,
                                   const PrefixEscalation& escalation,
                                   EscalationOutcome* outcome = nullptr,

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -45,6 +46,8 @@ class LatticeProblem : public SearchProblem {
   void successors(StateKey state, std::vector<Successor>& out) override;
   bool isEdgeValid(StateKey from, StateKey to) override;
   bool isGoal(StateKey state) override;
+  /// kHeuristicStopped if the stop (setStop) ended the prefix distance's search, or the
+  /// goal set's build, before the value was known; their tables stay exact for later asks.
   double heuristic(StateKey state) override;
   std::uint64_t keyBound() const override { return lattice_.keyBound(keep_action_); }
   /// The collision cache numbers configurations: when a state is its configuration (the
@@ -83,6 +86,13 @@ class LatticeProblem : public SearchProblem {
   /// for the two ends of a search both ways. False if not.
   bool sharePrefixChecks(LatticeProblem& other);
 
+  /// The callback the heuristic's own searches poll (PrefixDistance::distance,
+  /// GoalSetDistance::build), every so many cells: the search's limits, which a search
+  /// polls only between expansions, and one heuristic can take a second to answer. Empty
+  /// (the default): never stopped.
+  void setStop(std::function<bool()> stop) { stop_ = std::move(stop); }
+  const std::function<bool()>& stop() const { return stop_; }
+
   /// The key of a configuration reached by no move (the start).
   StateKey startKey(const LatticeConfig& config) const;
   /// The search state of `config` reached by `action` (the lattice's noAction() for the
@@ -108,7 +118,8 @@ class LatticeProblem : public SearchProblem {
   /// starts over (planOnLattice's escalation): the new heuristic dominates the old one, and
   /// the collision cache stays.
   bool widenPrefixHeuristic(std::size_t max_cells);
-  /// The xy goal's goal-set distance, if the heuristic uses one.
+  /// The xy goal's goal-set distance, if the heuristic uses one: built at the first
+  /// heuristic query (GoalSetDistance::built), under the stop.
   const GoalSetDistance* goalSetDistance() const { return goal_set_ ? &*goal_set_ : nullptr; }
   /// Whether edge (`config`, `action`) is collision-free, checked once and cached.
   /// `config` must be known free (isFree): the result is recorded for the reverse move too.
@@ -167,6 +178,7 @@ class LatticeProblem : public SearchProblem {
   KeyTable<Vertex> vertices_;
   std::optional<PrefixDistance> prefix_;
   std::optional<GoalSetDistance> goal_set_;
+  std::function<bool()> stop_;
 };
 
 /// Largest end-effector displacement of one unit move, an upper bound from the distances

@@ -81,6 +81,12 @@ class PrefixDistance {
   /// again after a stop), returned true first.
   int distance(const int* config, const std::function<bool()>& stop = {});
 
+  /// Whether distance(config) is final already: its cell closed, or seen to be blocked.
+  bool known(const int* config) const {
+    const std::uint32_t cell = cellOf(config);
+    return closed(cell) || dist(cell) == kBlocked;
+  }
+
   std::size_t joints() const { return joints_; }
   std::size_t cells() const { return cells_; }
   /// Cells whose prefix was checked so far.
