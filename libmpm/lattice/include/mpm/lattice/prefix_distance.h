@@ -24,11 +24,20 @@
 // distances are the same whatever the order of the queries. The distance to the start
 // that a search from the goal needs takes the cells the distance to the goal has checked
 // already, and vice versa (shareChecks).
+//
+// Stoppable: the first query can expand much of the small lattice (0.2 s, 2 M checks, on a
+// hard 4-link task), so a query polls a stop callback every kCellsPerStopPoll cells it expands
+// and, once it fires, returns kStopped instead of a distance. The search towards the first
+// cell stops between two cells, where it is still exact, and the next query goes on from
+// there: the same distances as if it had never stopped.
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "mpm/lattice/arm_checker.h"
@@ -39,6 +48,13 @@ namespace mpm {
 class PrefixDistance {
  public:
   static constexpr int kUnreachable = std::numeric_limits<int>::max();
+  /// distance() was stopped before it knew the answer.
+  static constexpr int kStopped = std::numeric_limits<int>::min();
+  /// Cells expanded between two polls of distance()'s stop callback: 256 took 28-36 us on
+  /// arm4_experiment's first three joints (about 270 prefix checks of 0.1 us), so a poll
+  /// that reads the clock (25-50 ns) costs 0.1-0.2 % of the search, and a limit is kept to
+  /// well under a millisecond.
+  static constexpr unsigned kCellsPerStopPoll = 256;
 
   /// Throws std::invalid_argument if `joints` is 0 or more than the lattice's, or `goal`
   /// is not on the lattice. The checker must outlive this object.
@@ -60,16 +76,24 @@ class PrefixDistance {
 
   /// At least how many moves of the first joints() joints every collision-free path from
   /// `config` (dof() values, only the first joints() read) to the goal makes;
-  /// kUnreachable if there is no such path.
-  int distance(const int* config);
+  /// kUnreachable if there is no such path; kStopped if `stop`, polled every
+  /// kCellsPerStopPoll cells expanded (counted over all queries, and first thing when asked
+  /// again after a stop), returned true first.
+  int distance(const int* config, const std::function<bool()>& stop = {});
+
+  /// Whether distance(config) is final already: its cell closed, or seen to be blocked.
+  bool known(const int* config) const {
+    const std::uint32_t cell = cellOf(config);
+    return closed(cell) || dist(cell) == kBlocked;
+  }
 
   std::size_t joints() const { return joints_; }
-  std::size_t cells() const { return dist_.size(); }
+  std::size_t cells() const { return cells_; }
   /// Cells whose prefix was checked so far.
   std::uint64_t prefixChecks() const { return prefix_checks_; }
   /// O(1): a search limited in memory asks at every expansion.
   std::size_t bytes() const {
-    return dist_.capacity() * sizeof(int) + closed_.capacity() * sizeof(std::uint64_t) +
+    return cells_ * sizeof(int) + closed_.capacity() * sizeof(std::uint64_t) +
            buckets_.capacity() * sizeof(buckets_[0]) + open_slots_ * sizeof(std::uint32_t);
   }
 
@@ -80,6 +104,9 @@ class PrefixDistance {
  private:
   static constexpr int kUnseen = -1;
   static constexpr int kBlocked = -2;
+  /// A cell's entry: kUnseen, kBlocked or its distance so far (final once closed).
+  int dist(std::uint32_t cell) const { return ~dist_[cell]; }
+  void setDist(std::uint32_t cell, int value) { dist_[cell] = ~value; }
   std::uint32_t cellOf(const int* config) const;
   /// Sets digit_ and q_ to `cell`'s values.
   void loadCell(std::uint32_t cell);
@@ -109,8 +136,15 @@ class PrefixDistance {
   /// (three divisions were a fifth of a cell's expansion)
   std::vector<std::uint64_t> inverse_;
   std::vector<bool> wraps_;
-  /// per cell: kUnseen, kBlocked or its distance so far (final once closed)
-  std::vector<int> dist_;
+  /// Per cell, its entry's complement (dist()), so that kUnseen is 0 and the table can come
+  /// from calloc: a large block is fresh zeroed pages from the kernel, touched only where the
+  /// search goes. Filling 16.9 M cells with kUnseen took 24 ms (mostly page faults) before
+  /// the first query, where no limit is polled, once per direction.
+  struct Free {
+    void operator()(int* p) const { std::free(p); }
+  };
+  std::unique_ptr<int[], Free> dist_;
+  std::size_t cells_ = 0;
   std::vector<std::uint64_t> closed_;  ///< per cell, a bit
   /// The open cells by f = distance + heuristic, whole numbers: a stack per f (the latest
   /// first, the deeper), a cell listed again when its distance drops (the older listing
@@ -125,7 +159,8 @@ class PrefixDistance {
   std::vector<std::uint32_t> digit_;   ///< the expanded cell's values less their minimum
   std::vector<double> q_;
   std::uint64_t prefix_checks_ = 0;
-  PrefixDistance* other_ = nullptr;  ///< shareChecks
+  unsigned until_poll_ = kCellsPerStopPoll;  ///< cells to expand before the next poll
+  PrefixDistance* other_ = nullptr;          ///< shareChecks
 };
 
 }  // namespace mpm
