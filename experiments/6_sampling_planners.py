@@ -2,7 +2,8 @@
 """Experiment 6 (new): the lattice planners against OMPL's sampling planners.
 
 `mpm bench` on the committed task sets: every planner gets the same state space, the same
-MuJoCo validity checker and the same motion validator at 8 checks per lattice step. Solved
+collision checker (`--checker`: native, the default, or mujoco) and the same motion validator
+at 8 checks per lattice step. Solved
 share, OMPL Benchmark's wall-clock time per run, and path cost in lattice units (L1 joint
 travel over delta) before and after OMPL's simplification, over the optimum where the task
 set records one, else over the best raw path any planner found for the task.
@@ -37,7 +38,11 @@ def main():
     p.add_argument("--bench-dir", default=None,
                    help="where the OMPL logs and results.db go (default BUILD/experiments/%s/bench)"
                         % NAME)
+    p.add_argument("--checker", default="native", choices=("native", "mujoco"),
+                   help="every planner's collision checker (`mpm bench --checker`; default "
+                        "native); mujoco writes into %s_mujoco" % NAME)
     args = p.parse_args()
+    name = NAME if args.checker == "native" else NAME + "_mujoco"
     planners = args.planners.split(",")
     sets = [(s, int(n), float(t)) for s, n, t in (x.split(":") for x in args.sets.split(","))]
     if args.quick:
@@ -45,12 +50,14 @@ def main():
         # OMPL (FRAGILE) end an ASan build's process with exit code 1, like a real failure.
         planners = ["lattice-astar", "rrtconnect", "prm", "rrtstar"]
         sets = [("arm2_cfg_hard", 2, 2.0), ("arm2_xy_hard", 1, 2.0)]
-    ctx = c.start(NAME, args)
-    bench_dir = args.bench_dir or os.path.join(ctx.build, "experiments", NAME + (
+    ctx = c.start(name, args)
+    bench_dir = args.bench_dir or os.path.join(ctx.build, "experiments", name + (
         "_quick" if args.quick else ""), "bench")
     ctx.note("Planners: `%s`, OMPL's default parameters and path simplification, 1 run each, "
              "OMPL seed 1; OMPL logs and results.db in `%s` (not committed)" % (
                  ",".join(planners), os.path.relpath(bench_dir, c.REPO)))
+    ctx.note("Checker: `%s` for every planner (`mpm bench --checker %s`)" % (
+        args.checker, args.checker))
     ctx.note("Sets: " + "; ".join("%d tasks of `%s`, %g s a run" % (n, s, t) for s, n, t in sets))
 
     runs = c.Runs(ctx, ["set", "planner", "task"])
@@ -71,7 +78,8 @@ def main():
             out = os.path.join(bench_dir, s, str(k))
             if os.path.isdir(out):
                 shutil.rmtree(out)  # old logs would be merged into the database
-            got, crashed = c.bench(ctx, tasks, group, limit, out, first=n)
+            got, crashed = c.bench(ctx, tasks, group, limit, out, first=n,
+                                   checker=args.checker)
             rows += got
             # A crashed run counts as unsolved, under the name its planner logs with.
             name = got[0]["planner"] if got and len(group) == 1 else ",".join(group)

@@ -301,7 +301,7 @@ def replay(ctx, tasks, plan_file, substeps=64):
 
 
 def bench(ctx, tasks, planners, time_limit, out, first=None, checks=8, memory_limit=None,
-          retries=2):
+          retries=2, checker="native"):
     """`mpm bench --no-report`, one process per task (`--shard i/N`), then `mpm report
     --no-pdf` into `out`. Returns the runs of out/results.db as dicts (planner, task, time,
     solved, costs, ...) and the tasks whose process crashed on every try: one OMPL planner
@@ -309,7 +309,7 @@ def bench(ctx, tasks, planners, time_limit, out, first=None, checks=8, memory_li
     n = min(first or len(tasks.tasks), len(tasks.tasks))
     cmd = [ctx.mpm, "bench", "--tasks", tasks.path, "--planners", ",".join(planners),
            "--time-limit", repr(time_limit), "--checks-per-step", str(checks), "--no-report",
-           "--out", out, "--first", str(n)]
+           "--out", out, "--first", str(n), "--checker", checker]
     if tasks.path.endswith(".scen"):
         cmd += tasks.scene_args
     if memory_limit:

@@ -372,6 +372,10 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   options.shortcut = shortcut_;
 
   plan_ = planOnLattice(lattice, *checker, reach, task, options, hooks);
+  // The join to an off-lattice start is part of every searched tree, solved or not.
+  if (hooks.join_start && plan_.search.status != SearchStatus::kInvalidStart) {
+    exact_start_ = si_->cloneState(start);
+  }
   switch (plan_.search.status) {
     case SearchStatus::kSolved:
       break;
@@ -384,8 +388,6 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     default:  // the time limit or the termination condition, max_expansions, max_memory_mb
       return fail(ob::PlannerStatus::TIMEOUT, plan_.search.status, plan_.message);
   }
-  if (hooks.join_start) exact_start_ = si_->cloneState(start);
-
   auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
   for (const LatticeConfig& c : plan_.path) {
     toState(c, scratch.get());
