@@ -10,6 +10,7 @@ include(GNUInstallDirs)
 option(MPM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(MPM_BUILD_APPS "Build the mpm command-line tool" ON)
 option(MPM_BUILD_OMPL_BRIDGE "Build the OMPL bridge (mpm::ompl_bridge)" ON)
+option(MPM_BUILD_PYTHON "Build the Python module mpm (needs pybind11)" ON)
 option(MPM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -42,6 +43,11 @@ endif()
 # The tool drives OMPL's Benchmark, so it needs the bridge.
 if(MPM_BUILD_APPS AND MPM_BUILD_OMPL_BRIDGE)
   add_subdirectory(apps)
+endif()
+# `import mpm` (pybind11; python/CMakeLists.txt says when it is skipped). It shares the
+# tool's plumbing (joint value checks, the plan's JSON), so it comes with the apps.
+if(MPM_BUILD_PYTHON AND TARGET mpm_cli)
+  add_subdirectory(python)
 endif()
 
 if(MPM_BUILD_TESTS)

@@ -9,6 +9,8 @@ add_library(mpm_cli STATIC
   cli/tool_main.cpp
   plan_json.cpp)
 target_include_directories(mpm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The Python module (python/) links it too, into a shared object.
+set_target_properties(mpm_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(mpm_cli PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}")
 target_link_libraries(mpm_cli PUBLIC mpm::mujoco mpm::tasks nlohmann_json::nlohmann_json PRIVATE mpm_warnings)
 

@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev
   libpng-dev libgif-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   python3 python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()

@@ -1,0 +1,112 @@
+#include <cmath>
+#include <sstream>
+
+#include "bindings.h"
+#include "cli/joint_values.h"
+
+namespace mpm::python {
+
+mujoco::CheckerPool& PyScene::pool(mujoco::CheckerKind kind) {
+  auto& p = pools_[kind == mujoco::CheckerKind::kNative ? 0 : 1];
+  if (!p) p = std::make_unique<mujoco::CheckerPool>(scene_, kind);
+  return *p;
+}
+
+mujoco::CheckerKind checkerKind(const std::string& name) {
+  try {
+    return mujoco::checkerKindFromName(name);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("checker: ") + e.what());
+  }
+}
+
+namespace {
+
+std::string shapeOf(const py::array& a) {
+  std::ostringstream s;
+  s << "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s << (i ? ", " : "") << a.shape(i);
+  s << (a.ndim() == 1 ? ",)" : ")");
+  return s.str();
+}
+
+DoubleArray asDoubles(const py::handle& values, const char* what) {
+  if (values.is_none()) throw py::value_error(std::string(what) + ": expected numbers, got None");
+  // ensure() converts what numpy can (lists, ints) and returns an empty handle, the
+  // Python error cleared, for what it cannot.
+  DoubleArray a = DoubleArray::ensure(values);
+  if (!a) {
+    throw py::value_error(std::string(what) + ": expected an array of numbers, got " +
+                          std::string(py::str(py::type::of(values).attr("__name__"))));
+  }
+  return a;
+}
+
+}  // namespace
+
+Configurations configurations(const py::handle& values, std::size_t dof, const char* what) {
+  Configurations c;
+  c.array = asDoubles(values, what);
+  c.dof = dof;
+  if (c.array.ndim() == 1) {
+    c.single = true;
+    c.count = 1;
+  } else if (c.array.ndim() == 2) {
+    c.count = static_cast<std::size_t>(c.array.shape(0));
+  }
+  const std::size_t cols = c.array.ndim() == 1   ? c.array.shape(0)
+                           : c.array.ndim() == 2 ? c.array.shape(1)
+                                                 : 0;
+  if ((c.array.ndim() != 1 && c.array.ndim() != 2) || cols != dof) {
+    throw py::value_error(std::string(what) + ": expected " + std::to_string(dof) +
+                          " joint values or an N x " + std::to_string(dof) + " array, got shape " +
+                          shapeOf(c.array));
+  }
+  return c;
+}
+
+std::string configurationProblem(const Configurations& c, std::size_t i,
+                                 const std::vector<JointRange>& joints) {
+  const double* q = c.row(i);
+  std::string problem =
+      cli::jointValuesProblem(std::vector<double>(q, q + c.dof), joints, Lattice::kRangeSlack);
+  if (!problem.empty() && !c.single) problem = "row " + std::to_string(i) + ": " + problem;
+  return problem;
+}
+
+std::vector<double> configuration(const py::handle& values, const std::vector<JointRange>& joints,
+                                  const char* what) {
+  const DoubleArray a = asDoubles(values, what);
+  if (a.ndim() != 1) {
+    throw py::value_error(std::string(what) + ": expected one configuration (a sequence of " +
+                          std::to_string(joints.size()) + " numbers), got shape " + shapeOf(a));
+  }
+  std::vector<double> q(a.data(), a.data() + a.shape(0));
+  if (const std::string p = cli::jointValuesProblem(q, joints, Lattice::kRangeSlack); !p.empty()) {
+    throw py::value_error(std::string(what) + ": " + p);
+  }
+  return q;
+}
+
+double numberIn(const char* name, double v, double lo, double hi) {
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream msg;
+    msg << name << ": " << v << " is outside [" << lo << ", " << hi << "]";
+    throw py::value_error(msg.str());
+  }
+  return v;
+}
+
+long integerIn(const char* name, long v, long lo, long hi) {
+  if (v < lo || v > hi) {
+    throw py::value_error(std::string(name) + ": " + std::to_string(v) + " is outside [" +
+                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return v;
+}
+
+py::object fromJson(const std::string& text) {
+  return py::module_::import("json").attr("loads")(text);
+}
+
+}  // namespace mpm::python

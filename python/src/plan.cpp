@@ -1,0 +1,293 @@
+// mpm.plan: one task with the lattice planner, as `mpm plan` runs it (apps/plan_command.cpp):
+// the same options, defaults and checks, the same LatticeTask, LatticePlannerOptions and
+// planOnLattice call, the same JSON (Plan.to_json), the GIL released while it plans.
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "bindings.h"
+#include "cli/resident_memory.h"
+#include "mpm/lattice/lattice_planner.h"
+#include "plan_json.h"
+#include "signals.h"
+
+namespace mpm::python {
+namespace {
+
+constexpr double kSnapWarning = 1e-6;  // radians, as `mpm plan` warns
+
+/// mpm.Plan: what `mpm plan --json` prints, as Python values.
+struct PyPlan {
+  std::string status;
+  py::object cost;  // float, None unless solved
+  py::array_t<double> path;
+  py::array_t<std::int64_t> path_units;
+  py::object stats;
+  py::object request;
+  std::string message;
+  std::string json;
+};
+
+struct PlannerChoice {
+  bool lazy = false;
+  double weight = 1.0;
+  std::string name;
+};
+
+PlannerChoice choosePlanner(const std::string& name, const py::object& weight) {
+  PlannerChoice p{false, 1.0, name};
+  auto weightOr = [&](double fallback) {
+    return weight.is_none() ? fallback : numberIn("weight", weight.cast<double>(), 1.0, 1e9);
+  };
+  if (name == "astar") {
+    if (!weight.is_none()) {
+      throw py::value_error("planner 'astar' is w = 1: use planner='wastar' for weight");
+    }
+  } else if (name == "wastar") {
+    p.weight = weightOr(2.0);
+  } else if (name == "lazy-astar") {
+    p.lazy = true;
+    p.weight = weightOr(1.0);
+  } else {
+    throw py::value_error("planner: unknown planner '" + name +
+                          "' (expected astar, wastar or lazy-astar)");
+  }
+  return p;
+}
+
+/// The lattice configuration nearest to `q`, warning (RuntimeWarning) when a joint moved by
+/// more than kSnapWarning, as `mpm plan` does on stderr.
+LatticeConfig snapped(const Lattice& lattice, const std::vector<double>& q, const char* what) {
+  LatticeConfig c(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    double snap = 0.0;
+    try {
+      c[i] = lattice.nearestIndex(i, q[i], &snap);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(std::string(what) + ": " + e.what());
+    }
+    if (snap > kSnapWarning) {
+      std::ostringstream msg;
+      msg << what << " joint " << i << " snapped from " << q[i] << " to "
+          << lattice.toRadians(i, c[i]) << " rad (lattice step " << lattice.delta() << ")";
+      py::module_::import("warnings")
+          .attr("warn")(msg.str(), py::module_::import("builtins").attr("RuntimeWarning"), 2);
+    }
+  }
+  return c;
+}
+
+long optionalInteger(const char* name, const py::object& v, long fallback, long lo, long hi) {
+  return v.is_none() ? fallback : integerIn(name, v.cast<long>(), lo, hi);
+}
+
+PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
+            const py::object& goal_xy, const py::object& goal_tolerance, const py::object& task,
+            const std::string& planner_name, const py::object& weight, const py::object& units_arg,
+            int checks_per_step, const std::string& checker, const std::string& cost_name,
+            const py::object& smoothness_arg, const std::string& heuristic, long escalate_after,
+            bool one_way, bool shortcut, const py::object& time_limit,
+            const py::object& max_expansions, const py::object& memory_limit) {
+  const mujoco::Scene& scene = self.scene();
+  const PlannerChoice planner = choosePlanner(planner_name, weight);
+  const PyTask* given = task.is_none() ? nullptr : &task.cast<const PyTask&>();
+  const int units = static_cast<int>(optionalInteger(
+      "units", units_arg, given ? given->units : Lattice::kDefaultUnits, 4, 1 << 16));
+  if (units % 2 != 0) throw py::value_error("units: " + std::to_string(units) + " is not even");
+  const int checks = static_cast<int>(integerIn("checks_per_step", checks_per_step, 1, 1024));
+  if (cost_name == "unit" && !smoothness_arg.is_none()) {
+    throw py::value_error("smoothness applies to cost='smooth' only");
+  }
+  const double smoothness = smoothness_arg.is_none()
+                                ? 1.0
+                                : numberIn("smoothness", smoothness_arg.cast<double>(), 0.0, 1e9);
+  CostModel cost = CostModel::unit();
+  try {
+    cost = CostModel::fromName(cost_name, smoothness);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("cost: ") + e.what());
+  }
+  if (heuristic != "prefix" && heuristic != "l1") {
+    throw py::value_error("heuristic: '" + heuristic + "' is not prefix or l1");
+  }
+  const long expansions = optionalInteger("max_expansions", max_expansions, -1, 1, 1L << 62);
+  const double memory_mb = memory_limit.is_none()
+                               ? 0.0
+                               : numberIn("memory_limit", memory_limit.cast<double>(), 1.0, 1e9);
+  integerIn("escalate_after", escalate_after, 0, 1L << 62);
+  const mujoco::CheckerKind checker_kind = checkerKind(checker);
+
+  std::optional<Lattice> lattice_or;
+  try {
+    lattice_or.emplace(units, scene.jointRanges());
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error("units: " + std::to_string(units) + ": " + e.what());
+  }
+  const Lattice& lattice = *lattice_or;
+  const std::vector<JointRange> joints = scene.jointRanges();
+
+  LatticeTask lattice_task;
+  if (given) {
+    if (!start.is_none() || !goal.is_none() || !goal_xy.is_none() || !goal_tolerance.is_none()) {
+      throw py::value_error("give task, or start with goal or goal_xy, not both");
+    }
+    if (given->units != units) {
+      throw py::value_error("units: " + std::to_string(units) + ", but the task's values are at " +
+                            std::to_string(given->units) + " units per turn");
+    }
+    lattice_task = given->record.task;
+  } else {
+    if (start.is_none()) throw py::value_error("start is required");
+    if (goal.is_none() == goal_xy.is_none()) {
+      throw py::value_error("give exactly one of goal and goal_xy");
+    }
+    if (!goal_tolerance.is_none() && goal_xy.is_none()) {
+      throw py::value_error("goal_tolerance applies to goal_xy only");
+    }
+    lattice_task.start = snapped(lattice, configuration(start, joints, "start"), "start");
+    if (!goal.is_none()) {
+      lattice_task.goal =
+          ConfigurationGoal{snapped(lattice, configuration(goal, joints, "goal"), "goal")};
+    } else {
+      const std::vector<double> xy = py::cast<std::vector<double>>(goal_xy);
+      if (xy.size() != 2 || !std::isfinite(xy[0]) || !std::isfinite(xy[1])) {
+        throw py::value_error("goal_xy: expected two finite numbers x, y");
+      }
+      const double tolerance =
+          goal_tolerance.is_none()
+              ? EndEffectorGoal::kDefaultTolerance
+              : numberIn("goal_tolerance", goal_tolerance.cast<double>(), 0.0, 1e3);
+      lattice_task.goal = EndEffectorGoal{xy[0], xy[1], tolerance};
+    }
+  }
+
+  LatticePlannerOptions options;
+  options.problem.checks_per_step = checks;
+  options.problem.cost = cost;
+  options.problem.prefix_heuristic = heuristic == "prefix";
+  options.escalation.after = static_cast<std::uint64_t>(escalate_after);
+  options.escalation.both_directions = !one_way;
+  options.shortcut = shortcut;
+  options.search.weight = planner.weight;
+  options.search.lazy = planner.lazy;
+  if (expansions > 0) options.search.max_expansions = static_cast<std::uint64_t>(expansions);
+  if (!time_limit.is_none()) {
+    options.search.deadline =
+        deadlineIn(numberIn("time_limit", time_limit.cast<double>(), 0.0, 1e7));
+  }
+  SignalWatch signals;
+  options.search.stop = [&signals] { return signals.poll(); };
+
+  mujoco::CheckerPool& pool = self.pool(checker_kind);
+  LatticePlan result;
+  {
+    py::gil_scoped_release release;
+    // As `mpm plan --memory-limit`: what the process holds now leaves the rest to the search.
+    if (memory_mb > 0) {
+      const auto limit = static_cast<std::uint64_t>(memory_mb * 1048576.0);
+      const std::uint64_t resident = cli::residentBytes();
+      options.search.max_memory_bytes = limit > resident ? limit - resident : 0;
+    }
+    const mujoco::CheckerPool::Lease checker_lease = pool.lease();
+    result = planOnLattice(lattice, *checker_lease, scene.reach(), lattice_task, options);
+  }
+  signals.raiseIfInterrupted();
+
+  nlohmann::ordered_json j = apps::planToJson(lattice, result);
+  nlohmann::ordered_json request = {{"scene", scene.source().describe()},
+                                    {"planner", planner.name},
+                                    {"weight", planner.weight},
+                                    {"units", units},
+                                    {"checks_per_step", checks},
+                                    {"checker", pool.choice().describe()},
+                                    {"cost_model", cost.name()},
+                                    {"heuristic", heuristic},
+                                    {"escalate_after", options.escalation.after},
+                                    {"both_ways", options.escalation.both_directions},
+                                    {"shortcut", options.shortcut},
+                                    {"start_units", lattice_task.start}};
+  if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();
+  if (const auto* g = std::get_if<ConfigurationGoal>(&lattice_task.goal)) {
+    request["goal_units"] = g->config;
+  } else {
+    const auto& g2 = std::get<EndEffectorGoal>(lattice_task.goal);
+    request["goal_xy"] = {g2.x, g2.y};
+    request["goal_tolerance"] = g2.tolerance;
+  }
+  if (given) request["task_id"] = given->record.id;
+  j["request"] = request;
+
+  PyPlan p;
+  p.status = toString(result.search.status);
+  p.cost = result.search.status == SearchStatus::kSolved
+               ? py::object(py::float_(result.search.cost))
+               : py::object(py::none());
+  std::vector<std::vector<double>> radians;
+  for (const LatticeConfig& c : result.path) radians.push_back(lattice.toRadians(c));
+  p.path = matrix<double>(radians, lattice.dof());
+  p.path_units = matrix<std::int64_t>(result.path, lattice.dof());
+  p.stats = fromJson(j["stats"].dump());
+  p.request = fromJson(request.dump());
+  p.message = result.message;
+  p.json = apps::formatJson(j);
+  return p;
+}
+
+}  // namespace
+
+void definePlan(py::module_& m) {
+  py::class_<PyPlan>(m, "Plan", R"doc(
+The outcome of mpm.plan: the fields of `mpm plan --json`.
+
+status: 'solved', 'no_path', 'timeout', 'expansion_limit', 'memory_limit',
+'invalid_start' or 'invalid_goal'; cost: the path's cost (lattice units; None unless
+solved); path: M x dof float64 radians, start first (0 x dof unless solved); path_units:
+the same as int64 lattice values; stats: the search's statistics (dict, the JSON's
+"stats"); request: what was asked (dict); message: why, for every status but 'solved'.)doc")
+      .def_readonly("status", &PyPlan::status)
+      .def_readonly("cost", &PyPlan::cost)
+      .def_readonly("path", &PyPlan::path)
+      .def_readonly("path_units", &PyPlan::path_units)
+      .def_readonly("stats", &PyPlan::stats)
+      .def_readonly("request", &PyPlan::request)
+      .def_readonly("message", &PyPlan::message)
+      .def_property_readonly("solved", [](const PyPlan& p) { return p.status == "solved"; })
+      .def(
+          "to_json", [](const PyPlan& p) { return p.json; },
+          "The JSON text `mpm plan --json` prints for the same request (`mpm render --path` "
+          "reads it).")
+      .def("__repr__", [](const PyPlan& p) {
+        std::string r = "<mpm.Plan " + p.status;
+        if (!p.cost.is_none()) r += ", cost " + std::string(py::str(p.cost));
+        return r + ", " + std::to_string(p.path.shape(0)) + " configurations>";
+      });
+
+  m.def("plan", &plan, py::arg("scene"), py::arg("start") = py::none(),
+        py::arg("goal") = py::none(), py::kw_only(), py::arg("goal_xy") = py::none(),
+        py::arg("goal_tolerance") = py::none(), py::arg("task") = py::none(),
+        py::arg("planner") = "astar", py::arg("weight") = py::none(), py::arg("units") = py::none(),
+        py::arg("checks_per_step") = Lattice::kDefaultChecksPerStep, py::arg("checker") = "native",
+        py::arg("cost") = "unit", py::arg("smoothness") = py::none(),
+        py::arg("heuristic") = "prefix",
+        py::arg("escalate_after") = static_cast<long>(PrefixEscalation{}.after),
+        py::arg("one_way") = false, py::arg("shortcut") = true, py::arg("time_limit") = 60.0,
+        py::arg("max_expansions") = py::none(), py::arg("memory_limit") = py::none(),
+        R"doc(Plans one task on the lattice, as `mpm plan` does, and returns an mpm.Plan.
+
+start, goal: radians, snapped to the lattice (RuntimeWarning when a joint moves by more
+than 1e-6 rad); or goal_xy=(x, y) metres with goal_tolerance (default 0.05); or
+task=an mpm.Task (its lattice values as they are, units from its set).
+planner: 'astar' (w = 1), 'wastar' (weight default 2), 'lazy-astar'; units: steps per
+turn (default 256, even); checks_per_step (default 8); checker 'native' or 'mujoco';
+cost 'unit' or 'smooth' (smoothness, default 1); heuristic 'prefix' or 'l1';
+escalate_after (expansions, 0 never); one_way; shortcut (WA* paths); time_limit
+(seconds, default 60, None: none); max_expansions; memory_limit (MB, the process).
+The option names, defaults and checks are `mpm plan`'s (docs/CLI.md).
+
+Runs without the GIL. Ctrl-C (SIGINT) during the search, on the main thread, stops it
+and raises KeyboardInterrupt. Bad arguments raise ValueError; a start or goal in
+collision is a Plan with status 'invalid_start' / 'invalid_goal' and a message.)doc");
+}
+
+}  // namespace mpm::python
