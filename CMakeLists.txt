@@ -44,11 +44,6 @@ endif()
 if(MPM_BUILD_APPS AND MPM_BUILD_OMPL_BRIDGE)
   add_subdirectory(apps)
 endif()
-# `import mpm` (pybind11; python/CMakeLists.txt says when it is skipped). It shares the
-# tool's plumbing (joint value checks, the plan's JSON), so it comes with the apps.
-if(MPM_BUILD_PYTHON AND TARGET mpm_cli)
-  add_subdirectory(python)
-endif()
 
 if(MPM_BUILD_TESTS)
   enable_testing()
@@ -59,6 +54,13 @@ endif()
 # The fuzz targets, and (with the tests) the replay of their committed corpus.
 if(MPM_BUILD_FUZZERS OR MPM_BUILD_TESTS)
   add_subdirectory(fuzz)
+endif()
+
+# `import mpm` (pybind11; python/CMakeLists.txt says when it is skipped). It shares the
+# tool's plumbing (joint value checks, the plan's JSON), so it comes with the apps;
+# after enable_testing(), for its pytest suite.
+if(MPM_BUILD_PYTHON AND TARGET mpm_cli)
+  add_subdirectory(python)
 endif()
 
 # The installable package (find_package(mpm); cmake/install.cmake) and the OMPL example.

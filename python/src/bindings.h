@@ -75,6 +75,10 @@ std::vector<double> configuration(const py::handle& values, const std::vector<Jo
 /// A number in [lo, hi] (NaN is not); ValueError "name: v is outside [lo, hi]" otherwise.
 double numberIn(const char* name, double v, double lo, double hi);
 long integerIn(const char* name, long v, long lo, long hi);
+/// The same for a Python object: ValueError "name: expected a number, got str" for what is
+/// not one.
+double numberArg(const char* name, const py::handle& v, double lo, double hi);
+long integerArg(const char* name, const py::handle& v, long lo, long hi);
 
 /// An M x dof array of `rows`.
 template <typename T, typename Row>

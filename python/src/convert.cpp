@@ -105,6 +105,32 @@ long integerIn(const char* name, long v, long lo, long hi) {
   return v;
 }
 
+namespace {
+
+std::string typeName(const py::handle& v) { return py::str(py::type::of(v).attr("__name__")); }
+
+}  // namespace
+
+double numberArg(const char* name, const py::handle& v, double lo, double hi) {
+  double x = 0.0;
+  try {
+    x = v.cast<double>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(std::string(name) + ": expected a number, got " + typeName(v));
+  }
+  return numberIn(name, x, lo, hi);
+}
+
+long integerArg(const char* name, const py::handle& v, long lo, long hi) {
+  long x = 0;
+  try {
+    x = v.cast<long>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(std::string(name) + ": expected an integer, got " + typeName(v));
+  }
+  return integerIn(name, x, lo, hi);
+}
+
 py::object fromJson(const std::string& text) {
   return py::module_::import("json").attr("loads")(text);
 }

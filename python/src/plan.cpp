@@ -38,7 +38,7 @@ struct PlannerChoice {
 PlannerChoice choosePlanner(const std::string& name, const py::object& weight) {
   PlannerChoice p{false, 1.0, name};
   auto weightOr = [&](double fallback) {
-    return weight.is_none() ? fallback : numberIn("weight", weight.cast<double>(), 1.0, 1e9);
+    return weight.is_none() ? fallback : numberArg("weight", weight, 1.0, 1e9);
   };
   if (name == "astar") {
     if (!weight.is_none()) {
@@ -72,14 +72,14 @@ LatticeConfig snapped(const Lattice& lattice, const std::vector<double>& q, cons
       msg << what << " joint " << i << " snapped from " << q[i] << " to "
           << lattice.toRadians(i, c[i]) << " rad (lattice step " << lattice.delta() << ")";
       py::module_::import("warnings")
-          .attr("warn")(msg.str(), py::module_::import("builtins").attr("RuntimeWarning"), 2);
+          .attr("warn")(msg.str(), py::module_::import("builtins").attr("RuntimeWarning"), 1);
     }
   }
   return c;
 }
 
 long optionalInteger(const char* name, const py::object& v, long fallback, long lo, long hi) {
-  return v.is_none() ? fallback : integerIn(name, v.cast<long>(), lo, hi);
+  return v.is_none() ? fallback : integerArg(name, v, lo, hi);
 }
 
 PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
@@ -91,6 +91,10 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
             const py::object& max_expansions, const py::object& memory_limit) {
   const mujoco::Scene& scene = self.scene();
   const PlannerChoice planner = choosePlanner(planner_name, weight);
+  if (!task.is_none() && !py::isinstance<PyTask>(task)) {
+    throw py::value_error("task: expected an mpm.Task, got " +
+                          std::string(py::str(py::type::of(task).attr("__name__"))));
+  }
   const PyTask* given = task.is_none() ? nullptr : &task.cast<const PyTask&>();
   const int units = static_cast<int>(optionalInteger(
       "units", units_arg, given ? given->units : Lattice::kDefaultUnits, 4, 1 << 16));
@@ -99,9 +103,8 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
   if (cost_name == "unit" && !smoothness_arg.is_none()) {
     throw py::value_error("smoothness applies to cost='smooth' only");
   }
-  const double smoothness = smoothness_arg.is_none()
-                                ? 1.0
-                                : numberIn("smoothness", smoothness_arg.cast<double>(), 0.0, 1e9);
+  const double smoothness =
+      smoothness_arg.is_none() ? 1.0 : numberArg("smoothness", smoothness_arg, 0.0, 1e9);
   CostModel cost = CostModel::unit();
   try {
     cost = CostModel::fromName(cost_name, smoothness);
@@ -112,10 +115,11 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
     throw py::value_error("heuristic: '" + heuristic + "' is not prefix or l1");
   }
   const long expansions = optionalInteger("max_expansions", max_expansions, -1, 1, 1L << 62);
-  const double memory_mb = memory_limit.is_none()
-                               ? 0.0
-                               : numberIn("memory_limit", memory_limit.cast<double>(), 1.0, 1e9);
+  const double memory_mb =
+      memory_limit.is_none() ? 0.0 : numberArg("memory_limit", memory_limit, 1.0, 1e9);
   integerIn("escalate_after", escalate_after, 0, 1L << 62);
+  const double time_limit_s =  // < 0: none
+      time_limit.is_none() ? -1.0 : numberArg("time_limit", time_limit, 0.0, 1e7);
   const mujoco::CheckerKind checker_kind = checkerKind(checker);
 
   std::optional<Lattice> lattice_or;
@@ -150,14 +154,17 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
       lattice_task.goal =
           ConfigurationGoal{snapped(lattice, configuration(goal, joints, "goal"), "goal")};
     } else {
-      const std::vector<double> xy = py::cast<std::vector<double>>(goal_xy);
+      std::vector<double> xy;
+      try {
+        xy = py::cast<std::vector<double>>(goal_xy);
+      } catch (const py::cast_error&) {
+      }
       if (xy.size() != 2 || !std::isfinite(xy[0]) || !std::isfinite(xy[1])) {
         throw py::value_error("goal_xy: expected two finite numbers x, y");
       }
-      const double tolerance =
-          goal_tolerance.is_none()
-              ? EndEffectorGoal::kDefaultTolerance
-              : numberIn("goal_tolerance", goal_tolerance.cast<double>(), 0.0, 1e3);
+      const double tolerance = goal_tolerance.is_none()
+                                   ? EndEffectorGoal::kDefaultTolerance
+                                   : numberArg("goal_tolerance", goal_tolerance, 0.0, 1e3);
       lattice_task.goal = EndEffectorGoal{xy[0], xy[1], tolerance};
     }
   }
@@ -172,10 +179,7 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
   options.search.weight = planner.weight;
   options.search.lazy = planner.lazy;
   if (expansions > 0) options.search.max_expansions = static_cast<std::uint64_t>(expansions);
-  if (!time_limit.is_none()) {
-    options.search.deadline =
-        deadlineIn(numberIn("time_limit", time_limit.cast<double>(), 0.0, 1e7));
-  }
+  if (time_limit_s >= 0.0) options.search.deadline = deadlineIn(time_limit_s);
   SignalWatch signals;
   options.search.stop = [&signals] { return signals.poll(); };
 

@@ -258,6 +258,18 @@ value.)doc")
              if (i < 0 || i >= n) throw py::index_error("task index out of range");
              return PyTask{s.tasks[static_cast<std::size_t>(i)], s.scene.units};
            })
+      .def("__getitem__",
+           [](const TaskSet& s, const py::slice& slice) {
+             std::size_t start = 0, stop = 0, step = 0, length = 0;
+             if (!slice.compute(s.tasks.size(), &start, &stop, &step, &length)) {
+               throw py::error_already_set();
+             }
+             std::vector<PyTask> tasks;
+             for (std::size_t i = 0; i < length; ++i, start += step) {
+               tasks.push_back({s.tasks[start], s.scene.units});
+             }
+             return tasks;
+           })
       .def("__iter__", [](const TaskSet& s) { return py::iter(py::cast(tasksOf(s))); })
       .def("__repr__", [](const TaskSet& s) {
         return "<mpm.TaskSet " + std::to_string(s.tasks.size()) + " tasks, " + s.scene.description +

@@ -1,0 +1,102 @@
+"""mpm.plan against `mpm plan --json` on the same tasks: the same library calls, so the same
+status, cost and path."""
+import math
+
+import numpy as np
+import pytest
+
+import mpm
+from conftest import cli_plan, csv
+
+STEP = 2 * math.pi / 256
+
+
+def radians(units):
+    return [u * STEP for u in units]
+
+
+@pytest.mark.parametrize("index", [0, 1, 7])
+def test_same_costs_as_cli(scene, hard_tasks, index):
+    task = hard_tasks[index]
+    start, goal = task.start_radians, task.goal_radians
+    expected = cli_plan("--start", csv(start), "--goal", csv(goal))
+    p = mpm.plan(scene, start, goal)
+    assert p.status == expected["status"] == "solved"
+    assert p.cost == expected["cost"] == task.optimal_cost
+    assert p.path_units.tolist() == expected["path_units"]
+    assert p.request["start_units"] == task.start.tolist()
+    # A task given as it is plans the same.
+    assert mpm.plan(scene, task=task).cost == task.optimal_cost
+
+
+@pytest.mark.parametrize("options,cli_options", [
+    (dict(planner="wastar", weight=3), ["--planner", "wastar", "--weight", 3]),
+    (dict(planner="lazy-astar"), ["--planner", "lazy-astar"]),
+    (dict(checker="mujoco", checks_per_step=2), ["--checker", "mujoco", "--checks-per-step", 2]),
+    (dict(cost="smooth", smoothness=0.5), ["--cost", "smooth", "--smoothness", 0.5]),
+])
+def test_options_as_cli(scene, hard_tasks, options, cli_options):
+    task = hard_tasks[3]
+    expected = cli_plan("--start", csv(task.start_radians), "--goal", csv(task.goal_radians),
+                        *cli_options)
+    p = mpm.plan(scene, task.start_radians, task.goal_radians, **options)
+    assert (p.status, p.cost) == (expected["status"], expected["cost"])
+    assert p.path_units.tolist() == expected["path_units"]
+    assert p.stats["shortcut"] == (None if expected["stats"]["shortcut"] is None
+                                   else pytest.approx(expected["stats"]["shortcut"], rel=1e9))
+
+
+def test_xy_goal_as_cli(scene):
+    expected = cli_plan("--start", "0,0", "--goal-xy", "-1,1.2", "--goal-tolerance", "0.1")
+    p = mpm.plan(scene, [0, 0], goal_xy=(-1, 1.2), goal_tolerance=0.1)
+    assert p.solved and p.cost == expected["cost"]
+    assert p.path_units.tolist() == expected["path_units"]
+    end = scene.end_effector(p.path[-1])
+    assert math.hypot(end[0] + 1, end[1] - 1.2) <= 0.1
+
+
+def test_plan_fields(scene, hard_tasks):
+    p = mpm.plan(scene, task=hard_tasks[0])
+    assert p.path.dtype == np.float64 and p.path.shape == (366, 2)
+    assert p.path_units.dtype == np.int64 and p.path_units.shape == (366, 2)
+    assert np.allclose(p.path, p.path_units * STEP)
+    assert p.message == ""
+    for key in ("expansions", "generated", "collision_checks", "memory_bytes", "time_ms"):
+        assert key in p.stats
+    assert p.request["planner"] == "astar" and p.request["task_id"] == hard_tasks[0].id
+    assert '"status": "solved"' in p.to_json()
+    # Every configuration of the path is free, one lattice move from the next.
+    assert not scene.is_colliding(p.path).any()
+    assert (np.abs(np.diff(p.path_units, axis=0)).sum(axis=1) == 1).all()
+
+
+def test_unsolved_plans_have_no_path(scene, hard_tasks):
+    p = mpm.plan(scene, task=hard_tasks[0], max_expansions=10)
+    assert p.status == "expansion_limit" and p.cost is None
+    assert p.message == "stopped by the expansion limit"
+    assert p.path.shape == (0, 2) and p.path_units.shape == (0, 2)
+    t = mpm.plan(scene, task=hard_tasks[0], time_limit=0)
+    assert t.status == "timeout" and t.message == "stopped by the time limit"
+
+
+def test_is_colliding_agrees_with_plan_checks(scene):
+    rng = np.random.default_rng(5)
+    units = rng.integers(-128, 128, (40, 2))
+    q = units * STEP
+    hit = scene.is_colliding(q)
+    assert hit.any() and not hit.all()
+    free = q[~hit][0]
+    for row, colliding in zip(q, hit):
+        as_start = mpm.plan(scene, row, free, max_expansions=1)
+        assert (as_start.status == "invalid_start") == colliding
+        as_goal = mpm.plan(scene, free, row, max_expansions=1)
+        assert (as_goal.status == "invalid_goal") == colliding
+        if colliding:
+            assert as_start.message.endswith("is in collision")
+            assert as_start.message.startswith("start (")
+
+
+def test_snapping_warns(scene):
+    with pytest.warns(RuntimeWarning, match="start joint 0 snapped from 0.01"):
+        p = mpm.plan(scene, [0.01, 0.0], [0.0, 0.0])
+    assert p.request["start_units"] == [0, 0]
