@@ -97,5 +97,6 @@ py::object fromJson(const std::string& text);
 void defineScene(py::module_& m);
 void definePlan(py::module_& m);
 void defineTasks(py::module_& m);
+void defineRender(py::module_& m);
 
 }  // namespace mpm::python
