@@ -68,6 +68,16 @@ Configurations configurations(const py::handle& values, std::size_t dof, const c
 std::string configurationProblem(const Configurations& c, std::size_t i,
                                  const std::vector<JointRange>& joints) {
   const double* q = c.row(i);
+  // The common case, every value fine, without the message's string stream (which cost
+  // more than a native collision check per row); any doubt goes to the tool's check.
+  bool fine = true;
+  for (std::size_t j = 0; j < c.dof && fine; ++j) {
+    const JointRange& r = joints[j];
+    fine = std::abs(q[j]) <= cli::kMaxAngle &&
+           (r.wraps ||
+            (q[j] >= r.lower - Lattice::kRangeSlack && q[j] <= r.upper + Lattice::kRangeSlack));
+  }
+  if (fine) return "";
   std::string problem =
       cli::jointValuesProblem(std::vector<double>(q, q + c.dof), joints, Lattice::kRangeSlack);
   if (!problem.empty() && !c.single) problem = "row " + std::to_string(i) + ": " + problem;

@@ -100,3 +100,22 @@ def test_snapping_warns(scene):
     with pytest.warns(RuntimeWarning, match="start joint 0 snapped from 0.01"):
         p = mpm.plan(scene, [0.01, 0.0], [0.0, 0.0])
     assert p.request["start_units"] == [0, 0]
+
+
+def test_memory_limit_as_cli(scene, hard_tasks):
+    # 1 MB for the whole process leaves the search nothing: it stops before it starts.
+    task = hard_tasks[0]
+    expected = cli_plan("--start", csv(task.start_radians), "--goal", csv(task.goal_radians),
+                        "--memory-limit", 1)
+    p = mpm.plan(scene, task=task, memory_limit=1)
+    assert p.status == expected["status"] == "memory_limit"
+    assert p.message == expected["message"] == "stopped by the memory limit"
+
+
+def test_large_batches(scene):
+    q = np.random.default_rng(2).uniform(-math.pi, math.pi, (100000, 2))
+    hit = scene.is_colliding(q)
+    assert hit.shape == (100000,)
+    assert (hit[:500] == [scene.is_colliding(row) for row in q[:500]]).all()
+    # Fortran order and float32 are converted.
+    assert (scene.is_colliding(np.asfortranarray(q[:100])) == hit[:100]).all()
