@@ -50,5 +50,5 @@ if(MPM_BUILD_TESTS)
   set_tests_properties(python.pytest PROPERTIES
     LABELS python
     TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPM_CLI=$<TARGET_FILE:mpm_cli_main>")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPM_CLI=$<TARGET_FILE:mpm_cli_main>;PYTHONDONTWRITEBYTECODE=1")
 endif()

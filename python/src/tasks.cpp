@@ -286,7 +286,7 @@ value.)doc")
 starts and goals (kind 'cfg': goal configurations; 'xy': goal points), the same seed
 giving the same set on any machine; solvable keeps tasks A* solves; hardest_of=M keeps the
 `count` of M solvable tasks that took A* most expansions. Runs without the GIL; Ctrl-C
-stops it between two tasks (KeyboardInterrupt).)doc");
+stops it after the next task it keeps (KeyboardInterrupt).)doc");
 }
 
 }  // namespace mpm::python
