@@ -6,6 +6,7 @@
 
 #include "bindings.h"
 #include "cli/scene_options.h"
+#include "signals.h"
 
 namespace mpm::python {
 namespace {
@@ -51,13 +52,14 @@ std::shared_ptr<PyScene> sceneFromString(const std::string& xml, const py::objec
 }
 
 /// Runs `query(checker, row, i)` on every configuration of `values`, without the GIL, after
-/// the tool's checks of every value.
+/// the tool's checks of every value. Ctrl-C stops a long batch (KeyboardInterrupt).
 template <typename Query>
 void forEachConfiguration(PyScene& self, const Configurations& c, const std::string& checker,
                           Query query) {
   mujoco::CheckerPool& pool = self.pool(checkerKind(checker));
   const std::vector<JointRange> joints = self.scene().jointRanges();
   std::string problem;
+  SignalWatch signals;
   {
     py::gil_scoped_release release;
     for (std::size_t i = 0; i < c.count && problem.empty(); ++i) {
@@ -65,9 +67,10 @@ void forEachConfiguration(PyScene& self, const Configurations& c, const std::str
     }
     if (problem.empty()) {
       const mujoco::CheckerPool::Lease lease = pool.lease();
-      for (std::size_t i = 0; i < c.count; ++i) query(*lease, c.row(i), i);
+      for (std::size_t i = 0; i < c.count && !signals.poll(); ++i) query(*lease, c.row(i), i);
     }
   }
+  signals.raiseIfInterrupted();
   if (!problem.empty()) throw py::value_error("q: " + problem);
 }
 
@@ -165,7 +168,7 @@ mpm tool prints.)doc")
 an N-vector of bool; or one configuration, the answer a bool. `checker` is the planners'
 ('native': the planar checker where the model fits it, its answers MuJoCo's; 'mujoco').
 Values the planner would refuse (not finite, outside a limited joint's range) raise
-ValueError. Runs without the GIL.)doc")
+ValueError. Runs without the GIL; Ctrl-C stops a long batch (KeyboardInterrupt).)doc")
       .def("end_effector", &endEffector, py::arg("q"), py::arg("checker") = "native",
            "World position of the end effector: an N x 3 array for an N x dof array, a "
            "3-vector for one configuration.")

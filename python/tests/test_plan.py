@@ -1,12 +1,14 @@
 """mpm.plan against `mpm plan --json` on the same tasks: the same library calls, so the same
 status, cost and path."""
+import json
 import math
+import subprocess
 
 import numpy as np
 import pytest
 
 import mpm
-from conftest import cli_plan, csv
+from conftest import cli_path, cli_plan, csv
 
 STEP = 2 * math.pi / 256
 
@@ -119,3 +121,24 @@ def test_large_batches(scene):
     assert (hit[:500] == [scene.is_colliding(row) for row in q[:500]]).all()
     # Fortran order and float32 are converted.
     assert (scene.is_colliding(np.asfortranarray(q[:100])) == hit[:100]).all()
+
+
+def without_timings(text):
+    j = json.loads(text)
+    for key in ("time_ms", "time_collision_ms", "time_other_ms"):
+        del j["stats"][key]
+    if j["stats"]["shortcut"]:
+        del j["stats"]["shortcut"]["time_ms"]
+    return j
+
+
+@pytest.mark.parametrize("options,cli_options", [
+    ({}, []), (dict(planner="wastar", weight=3), ["--planner", "wastar", "--weight", 3])])
+def test_to_json_is_the_cli_json(scene, hard_tasks, options, cli_options):
+    """Everything but the clock: status, cost, path, every count, the request."""
+    task = hard_tasks[2]
+    args = ["--start", csv(task.start_radians), "--goal", csv(task.goal_radians), *cli_options]
+    done = subprocess.run([cli_path(), "plan", *map(str, args), "--json"], capture_output=True,
+                          text=True, check=True)
+    p = mpm.plan(scene, task.start_radians, task.goal_radians, **options)
+    assert without_timings(p.to_json()) == without_timings(done.stdout)

@@ -1,13 +1,14 @@
-"""The GIL is released while planning, and Ctrl-C stops a long plan.
+"""The GIL is released while planning and checking, and Ctrl-C stops a long plan or batch.
 
-No timing thresholds: the GIL test asks that a pure-Python thread gets work done while a
-plan runs (it would get none if the plan kept the GIL); the Ctrl-C test that the plan ends
-with KeyboardInterrupt long before its own time limit."""
+No speed thresholds: the GIL tests ask that a pure-Python thread gets work done while a
+call runs (it would get none if the call kept the GIL); the Ctrl-C tests that the call ends
+with KeyboardInterrupt long before it would have ended by itself."""
 import os
 import signal
 import threading
 import time
 
+import numpy as np
 import pytest
 
 import mpm
@@ -100,3 +101,30 @@ def test_signal_handlers_own_exception(arm4):
         timer.join()
     finally:
         signal.signal(signal.SIGINT, previous)
+
+
+def test_python_thread_runs_while_checking(scene):
+    q = np.random.default_rng(3).uniform(-np.pi, np.pi, (100000, 2))
+    counter = Counter()
+    counter.start()
+    before = counter.count
+    scene.is_colliding(q, checker="mujoco")
+    during = counter.count - before
+    counter.done = True
+    counter.join()
+    assert during > 1000
+
+
+def test_ctrl_c_stops_a_long_batch(scene):
+    # MuJoCo's checker: seconds. Random rows: a checker may remember its last one.
+    q = np.random.default_rng(4).uniform(-np.pi, np.pi, (1000000, 2))
+    timer = interrupt_after(0.3)
+    begin = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        scene.is_colliding(q, checker="mujoco")
+    elapsed = time.monotonic() - begin
+    timer.join()
+    full = time.monotonic()
+    scene.is_colliding(q[:100000], checker="mujoco")
+    tenth = time.monotonic() - full
+    assert elapsed < 5 * tenth  # stopped halfway at the latest, not run to the end
