@@ -1175,9 +1175,9 @@ class StoppedHeuristic : public SearchProblem {
   std::uint64_t calls_ = 0;
 };
 
-// A stopped heuristic ends the search with kTimeout before anything of that expansion is
-// pushed or checked, and the next run makes the expansion again: the same search as one
-// never stopped, whichever query it was (the start's included).
+// A stopped heuristic ends the search with kTimeout before anything of that edge is pushed
+// or checked, and the next run goes on with the expansion from there: the same search as
+// one never stopped, whichever query it was (the start's included).
 TEST(ResumableSearch, AStoppedHeuristicTimesOutAndTheNextRunGoesOn) {
   int stopped = 0;
   for (int i = 0; i < 60; ++i) {
@@ -1204,8 +1204,7 @@ TEST(ResumableSearch, AStoppedHeuristicTimesOutAndTheNextRunGoesOn) {
         }
         ++stopped;
         test::expectSameSearch(search.run(kNoLimit, kNoLimit), whole);
-        // The expansion's queries up to the stopped one are asked again.
-        EXPECT_GT(problem.calls(), never.calls());
+        EXPECT_EQ(problem.calls(), never.calls() + 1) << "the stopped query asked again, no other";
       }
     }
   }

@@ -91,7 +91,6 @@ class ResumableSearch::Search {
     open_.reserve(kInitialStates);
     successors_.reserve(64);
     successor_nodes_.reserve(64);
-    successor_h_.reserve(64);
   }
 
   SearchResult run(std::uint64_t max_expansions, std::uint64_t max_memory_bytes) {
@@ -265,8 +264,8 @@ class ResumableSearch::Search {
     return false;
   }
 
-  /// How an expansion ended: done, or not made at all (the state stays pending_, and is
-  /// expanded first by the next run).
+  /// How an expansion ended: done, or not (the state stays pending_, and the next run
+  /// expands it first: again if the table was full, on from resume_at_ if stopped).
   enum class Expansion { kDone, kTableFull, kStopped };
   static SearchStatus statusOf(Expansion e) {
     return e == Expansion::kTableFull ? SearchStatus::kMemoryLimit : SearchStatus::kTimeout;
@@ -307,44 +306,35 @@ class ResumableSearch::Search {
     // states): keep the cheaper, so the edge is checked at most once.
     if (duplicates) mergeDuplicates();
 
-    // Pass 2: the heuristics, all before anything is pushed or checked, so that a stopped
-    // one (kHeuristicStopped) leaves the search as it was before this expansion, except for
-    // the states pass 1 added, with no g yet, which the next run finds again. Lazy: every
-    // candidate is kept, a more expensive one being the fallback if a cheaper one's edge
-    // turns out invalid. Eager: only an edge that lowers g(succ) is worth its heuristic and
-    // its check (successors are distinct states by now, so each test stands alone).
-    successor_h_.resize(successors_.size());
-    for (std::size_t i = 0; i < successors_.size(); ++i) {
+    // Pass 2: push, from where a stopped heuristic interrupted this expansion last time, if
+    // it did: successors() lists the same edges in the same order again, and those before
+    // that one were pushed (and checked) then, so the expansion goes on as if never stopped.
+    const std::size_t from = resume_at_;
+    resume_at_ = 0;
+    for (std::size_t i = from; i < successors_.size(); ++i) {
       const std::uint32_t n = successor_nodes_[i];
       if (n == kNoNode) continue;
-      if (!options_.lazy && !(g + successors_[i].cost < table_[n].g)) {
-        successor_nodes_[i] = kNoNode;
-        continue;
-      }
+      SearchNode& node = table_[n];
+      const double g_new = g + successors_[i].cost;
+      // Lazy: every candidate is kept: a more expensive one is the fallback if a cheaper
+      // one's edge turns out invalid, so none can be pruned before its edge is known. Eager:
+      // improvement is tested before validity: an edge that cannot lower g(succ) would not be
+      // pushed whatever its validity, so checking it would only waste a collision check.
+      if (!options_.lazy && !(g_new < node.g)) continue;
       const double h = problem_.heuristic(successors_[i].state);
       if (!(h < kInf)) {
-        if (std::isnan(h)) {
-          --stats_.expansions;  // made again, and counted then, by the next run
-          return Expansion::kStopped;
-        }
-        successor_nodes_[i] = kNoNode;  // admissible h = inf: no way to the goal from there
-        continue;
+        if (h == kInf) continue;  // admissible h = inf: the goal is unreachable from there
+        // kHeuristicStopped: nothing of this edge is done yet; the next run goes on here.
+        resume_at_ = i;
+        --stats_.expansions;  // counted once, when the expansion is made whole
+        return Expansion::kStopped;
       }
-      successor_h_[i] = h;
-    }
-    // Pass 3: check (eager) and push.
-    for (std::size_t i = 0; i < successors_.size(); ++i) {
-      const std::uint32_t n = successor_nodes_[i];
-      if (n == kNoNode) continue;
-      const double g_new = g + successors_[i].cost;
-      const double f = g_new + options_.weight * successor_h_[i];
       if (!options_.lazy) {
         if (!edgeValid(key, successors_[i].state)) continue;
-        SearchNode& node = table_[n];
         node.g = g_new;
         node.parent = state;
       }
-      push(OpenEntry{f, g_new, 0, n, state});
+      push(OpenEntry{g_new + options_.weight * h, g_new, 0, n, state});
     }
     stats_.max_open = std::max<std::uint64_t>(stats_.max_open, open_.size());
     return Expansion::kDone;
@@ -406,8 +396,7 @@ class ResumableSearch::Search {
     const Parts parts = partBytes();
     return parts[kStates] + parts[kOpen] + parts[kProblem] +
            successors_.capacity() * sizeof(Successor) +
-           successor_nodes_.capacity() * sizeof(std::uint32_t) +
-           successor_h_.capacity() * sizeof(double);
+           successor_nodes_.capacity() * sizeof(std::uint32_t);
   }
 
   SearchProblem& problem_;
@@ -422,7 +411,8 @@ class ResumableSearch::Search {
   OpenList open_;
   std::vector<Successor> successors_;  // reused by every expansion
   std::vector<std::uint32_t> successor_nodes_;
-  std::vector<double> successor_h_;  ///< pass 2's heuristics, by successor
+  /// The successor pending_'s expansion goes on from, if a stopped heuristic ended it.
+  std::size_t resume_at_ = 0;
   std::uint64_t closed_ = 0;
   std::uint32_t goal_ = kNoNode;
   unsigned deadline_polls_ = 0;

@@ -47,8 +47,8 @@ class SearchProblem {
   /// Estimated cost to the goal. Must be admissible (and, for A*'s optimality without
   /// re-expansions, consistent): the search relies on it. kHeuristicStopped (NaN) if the
   /// problem was told to stop (its own callback) before it knew the value: the search then
-  /// ends with kTimeout, as if its own stop had fired before that expansion, and a later
-  /// run makes the expansion again (ResumableSearch), so no guess is ever pushed.
+  /// ends with kTimeout before it pushes or checks that edge, and a later run goes on with
+  /// the expansion from there (ResumableSearch), so no guess is ever pushed.
   virtual double heuristic(StateKey state) = 0;
 
   /// A bound every key of this problem stays below, if it is small (the search then
