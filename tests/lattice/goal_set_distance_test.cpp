@@ -126,8 +126,9 @@ TEST(GoalSetDistance, AStoppedBuildLeavesNothingAndTheNextIsWhole) {
   GoalSetDistance never(lattice, arm, d, 0.1, step, 1 << 18);
   unsigned polls = 0;
   ASSERT_TRUE(never.build([&polls] { return ++polls, false; }));
-  // 144 blocks and 48 prefixes by 64 checks, 2352 cells by 4096.
-  EXPECT_GE(polls, 4u);
+  // Each step from its first check or cell on: 12 x 13 blocks by 64 checks (3 polls), 48
+  // prefixes (1), then the breadth-first search's 2352 cells by 4096 (1).
+  EXPECT_EQ(polls, 5u);
   for (unsigned at = 1; at <= polls; ++at) {
     GoalSetDistance stopped(lattice, arm, d, 0.1, step, 1 << 18);
     unsigned asked = 0;

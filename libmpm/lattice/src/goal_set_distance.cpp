@@ -27,20 +27,17 @@ bool GoalSetDistance::fits(const Lattice& lattice, std::size_t max_cells) {
   return true;
 }
 
+/// A stop callback asked at the first and then every `interval`-th call (pollEvery's rule,
+/// inlined: a cell of the breadth-first search costs tens of ns), one per step of build().
 class GoalSetDistance::Poll {
  public:
-  explicit Poll(const std::function<bool()>& stop) : stop_(stop) {}
-  /// Whether to stop: the callback asked at the first and then every `interval`-th call
-  /// (pollEvery's rule, inlined: a cell of the breadth-first search costs tens of ns).
-  bool operator()(unsigned interval) {
-    if (!stopped_ && stop_ && calls_++ % interval == 0) stopped_ = stop_();
-    return stopped_;
-  }
+  Poll(const std::function<bool()>& stop, unsigned interval) : stop_(stop), interval_(interval) {}
+  bool operator()() { return stop_ && calls_++ % interval_ == 0 && stop_(); }
 
  private:
   const std::function<bool()>& stop_;
+  unsigned interval_;
   std::uint64_t calls_ = 0;
-  bool stopped_ = false;
 };
 
 GoalSetDistance::GoalSetDistance(const Lattice& lattice, ArmChecker& checker,
@@ -68,9 +65,8 @@ GoalSetDistance::GoalSetDistance(const Lattice& lattice, ArmChecker& checker,
 
 bool GoalSetDistance::build(const std::function<bool()>& stop) {
   if (built_) return true;
-  Poll poll(stop);
   std::vector<std::uint8_t> blocked;
-  built_ = findGoals(poll) && blockedCells(blocked, poll) && breadthFirst(blocked, poll);
+  built_ = findGoals(stop) && blockedCells(blocked, stop) && breadthFirst(blocked, stop);
   if (!built_) {
     // Nothing half-built stays: dist_ would call every cell not reached yet unreachable.
     std::vector<int>().swap(dist_);
@@ -80,7 +76,9 @@ bool GoalSetDistance::build(const std::function<bool()>& stop) {
   return built_;
 }
 
-bool GoalSetDistance::breadthFirst(const std::vector<std::uint8_t>& blocked, Poll& poll) {
+bool GoalSetDistance::breadthFirst(const std::vector<std::uint8_t>& blocked,
+                                   const std::function<bool()>& stop) {
+  Poll poll(stop, kCellsPerStopPoll);
   const auto cells = static_cast<std::uint32_t>(goal_.size());
   dist_.assign(cells, kUnreachable);
   // Breadth-first from every free goal cell. The queue keeps each cell's joint values next
@@ -106,7 +104,7 @@ bool GoalSetDistance::breadthFirst(const std::vector<std::uint8_t>& blocked, Pol
   std::size_t tail = queue.size();
   queue.resize(cells);
   for (std::size_t head = 0; head < tail; ++head) {
-    if (poll(kCellsPerStopPoll)) return false;
+    if (poll()) return false;
     const std::uint32_t cell = queue[head];
     const int next_dist = dist_[cell] + 1;
     const std::uint16_t* at = &values[head * dof];
@@ -140,7 +138,8 @@ void GoalSetDistance::loadCell(std::uint32_t cell, int* config) const {
   }
 }
 
-bool GoalSetDistance::findGoals(Poll& poll) {
+bool GoalSetDistance::findGoals(const std::function<bool()>& stop) {
+  Poll poll(stop, kChecksPerStopPoll);
   std::uint32_t cells = 1;
   for (std::uint32_t size : size_) cells *= size;
   goal_.assign(cells, 0);
@@ -155,7 +154,7 @@ bool GoalSetDistance::findGoals(Poll& poll) {
     blocks[i] = (static_cast<int>(size_[i]) + kBlock - 1) / kBlock;
   while (true) {
     // A block is one check, or 1 + kBlock^dof where the point may be near.
-    if (poll(kChecksPerStopPoll)) return false;
+    if (poll()) return false;
     for (std::size_t i = 0; i < dof; ++i) {
       centre[i] = lattice_.minIndex(i) +
                   std::min(block[i] * kBlock + kBlock / 2, static_cast<int>(size_[i]) - 1);
@@ -189,7 +188,9 @@ bool GoalSetDistance::findGoals(Poll& poll) {
   }
 }
 
-bool GoalSetDistance::blockedCells(std::vector<std::uint8_t>& blocked, Poll& poll) {
+bool GoalSetDistance::blockedCells(std::vector<std::uint8_t>& blocked,
+                                   const std::function<bool()>& stop) {
+  Poll poll(stop, kChecksPerStopPoll);
   blocked.assign(goal_.size(), 0);
   const std::size_t dof = lattice_.dof();
   if (dof < 2 || !checker_.checksPrefixes()) return true;
@@ -201,7 +202,7 @@ bool GoalSetDistance::blockedCells(std::vector<std::uint8_t>& blocked, Poll& pol
   std::vector<int> config(dof, 0);
   std::vector<double> q(dof, 0.0);
   for (std::uint32_t p = 0; p < prefixes; ++p) {
-    if (poll(kChecksPerStopPoll)) return false;
+    if (poll()) return false;
     loadCell(p, config.data());
     for (std::size_t i = 0; i < k; ++i) q[i] = lattice_.toRadians(i, config[i]);
     ++prefix_checks_;

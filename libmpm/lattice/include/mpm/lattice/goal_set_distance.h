@@ -79,13 +79,12 @@ class GoalSetDistance {
     }
     return cell;
   }
-  /// Calls a stop callback at every `interval`-th ask only, and true from its first true on.
   class Poll;
   void loadCell(std::uint32_t cell, int* config) const;
-  /// Each false once stopped.
-  bool findGoals(Poll& poll);
-  bool blockedCells(std::vector<std::uint8_t>& blocked, Poll& poll);
-  bool breadthFirst(const std::vector<std::uint8_t>& blocked, Poll& poll);
+  /// build()'s steps, each polling `stop` from its first check or cell on; false if stopped.
+  bool findGoals(const std::function<bool()>& stop);
+  bool blockedCells(std::vector<std::uint8_t>& blocked, const std::function<bool()>& stop);
+  bool breadthFirst(const std::vector<std::uint8_t>& blocked, const std::function<bool()>& stop);
 
   const Lattice& lattice_;
   ArmChecker& checker_;
