@@ -17,19 +17,20 @@ target_link_libraries(mpm_cli PUBLIC mpm::mujoco mpm::tasks nlohmann_json::nlohm
 # The benchmark machinery: OMPL planners by name, Benchmark runs, the report.
 add_library(mpm_bench STATIC
   bench/planner_specs.cpp
-  bench/report.cpp)
+  bench/report.cpp
+  bench_command.cpp
+  report_command.cpp)
+set_target_properties(mpm_bench PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(mpm_bench PRIVATE MPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(mpm_bench PUBLIC mpm_cli mpm::ompl_bridge PRIVATE mpm_warnings)
 
 add_executable(mpm_cli_main
-  bench_command.cpp
   cspace_command.cpp
   main.cpp
   plan_command.cpp
   plan_reader.cpp
   render_command.cpp
   replay_command.cpp
-  report_command.cpp
   tasks_command.cpp)
 set_target_properties(mpm_cli_main PROPERTIES OUTPUT_NAME mpm)
 target_link_libraries(mpm_cli_main PRIVATE mpm_cli mpm_bench mpm::render mpm_warnings)

@@ -221,26 +221,8 @@ int runPlan(const std::vector<std::string>& argv) {
   const LatticePlan plan = planOnLattice(lattice, *checker, scene->reach(), task, options);
 
   nlohmann::ordered_json j = planToJson(lattice, plan);
-  nlohmann::ordered_json request = {{"scene", scene->source().describe()},
-                                    {"planner", planner.name},
-                                    {"weight", planner.weight},
-                                    {"units", units},
-                                    {"checks_per_step", checks},
-                                    {"checker", checker_choice.describe()},
-                                    {"cost_model", cost.name()},
-                                    {"heuristic", heuristic},
-                                    {"escalate_after", options.escalation.after},
-                                    {"both_ways", options.escalation.both_directions},
-                                    {"shortcut", options.shortcut},
-                                    {"start_units", task.start}};
-  if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();
-  if (const auto* g = std::get_if<ConfigurationGoal>(&task.goal)) {
-    request["goal_units"] = g->config;
-  } else {
-    const auto& g2 = std::get<EndEffectorGoal>(task.goal);
-    request["goal_xy"] = {g2.x, g2.y};
-    request["goal_tolerance"] = g2.tolerance;
-  }
+  const nlohmann::ordered_json request = requestToJson(
+      scene->source().describe(), planner.name, lattice, checker_choice.describe(), options, task);
   j["request"] = request;
   const std::string text = formatJson(j);
   if (auto out = args.text("path-out")) cli::writeFileAtomically(*out, text);

@@ -52,6 +52,35 @@ nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& pla
   return j;
 }
 
+nlohmann::ordered_json requestToJson(const std::string& scene, const std::string& planner,
+                                     const Lattice& lattice, const std::string& checker,
+                                     const LatticePlannerOptions& options,
+                                     const LatticeTask& task) {
+  const CostModel& cost = options.problem.cost;
+  nlohmann::ordered_json request = {
+      {"scene", scene},
+      {"planner", planner},
+      {"weight", options.search.weight},
+      {"units", lattice.units()},
+      {"checks_per_step", options.problem.checks_per_step},
+      {"checker", checker},
+      {"cost_model", cost.name()},
+      {"heuristic", options.problem.prefix_heuristic ? "prefix" : "l1"},
+      {"escalate_after", options.escalation.after},
+      {"both_ways", options.escalation.both_directions},
+      {"shortcut", options.shortcut},
+      {"start_units", task.start}};
+  if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();
+  if (const auto* g = std::get_if<ConfigurationGoal>(&task.goal)) {
+    request["goal_units"] = g->config;
+  } else {
+    const auto& xy = std::get<EndEffectorGoal>(task.goal);
+    request["goal_xy"] = {xy.x, xy.y};
+    request["goal_tolerance"] = xy.tolerance;
+  }
+  return request;
+}
+
 std::string formatJson(const nlohmann::ordered_json& object) {
   std::string out = "{";
   bool first = true;

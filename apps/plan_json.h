@@ -7,6 +7,7 @@
 
 #include "mpm/lattice/lattice.h"
 #include "mpm/lattice/lattice_planner.h"
+#include "mpm/lattice/task.h"
 
 namespace mpm::apps {
 
@@ -15,6 +16,13 @@ nlohmann::ordered_json shortcutToJson(const PathShortcutStats& stats);
 /// status, cost, path_units, path (radians), stats (the search's, and "shortcut": the
 /// shortcut's or null), and message when not solved.
 nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& plan);
+
+/// What a plan was asked for, the "request" object of `mpm plan --json`: the scene, the
+/// planner (name and weight), the lattice and checks, the checker that ran, the options'
+/// cost model, heuristic, restart and shortcut, and the task (start, goal).
+nlohmann::ordered_json requestToJson(const std::string& scene, const std::string& planner,
+                                     const Lattice& lattice, const std::string& checker,
+                                     const LatticePlannerOptions& options, const LatticeTask& task);
 
 /// Pretty but compact: one top-level key a line, lists of lists one inner list a line
 /// (a path stays readable and diffable), everything else on one line.

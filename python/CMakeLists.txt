@@ -28,13 +28,14 @@ pybind11_add_module(mpm_python NO_EXTRAS
   src/scene.cpp
   src/plan.cpp
   src/render.cpp
-  src/tasks.cpp)
+  src/tasks.cpp
+  src/bench.cpp)
 set_target_properties(mpm_python PROPERTIES
   OUTPUT_NAME mpm
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_compile_definitions(mpm_python PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}"
   MPM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mpm_python PRIVATE mpm_cli mpm::mujoco mpm::tasks mpm::render mpm_warnings)
+target_link_libraries(mpm_python PRIVATE mpm_cli mpm_bench mpm::mujoco mpm::tasks mpm::render mpm_warnings)
 
 # Debian's interpreter looks in lib/python3/dist-packages under /usr and /usr/local.
 set(MPM_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING

@@ -98,5 +98,6 @@ void defineScene(py::module_& m);
 void definePlan(py::module_& m);
 void defineTasks(py::module_& m);
 void defineRender(py::module_& m);
+void defineBench(py::module_& m);
 
 }  // namespace mpm::python

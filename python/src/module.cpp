@@ -1,4 +1,5 @@
-// The Python module `mpm`: one file per concept (scene.cpp, plan.cpp, tasks.cpp, render.cpp),
+// The Python module `mpm`: one file per concept (scene.cpp, plan.cpp, tasks.cpp, render.cpp,
+// bench.cpp),
 // the exceptions here. C++ exceptions become Python exceptions with the same messages:
 // std::invalid_argument (misuse, bad arguments) ValueError (pybind11's own translation),
 // mujoco::SceneError mpm.SceneError, TaskFileError mpm.TaskFileError, cli::UsageError
@@ -30,4 +31,5 @@ PYBIND11_MODULE(mpm, m) {
   mpm::python::definePlan(m);
   mpm::python::defineTasks(m);
   mpm::python::defineRender(m);
+  mpm::python::defineBench(m);
 }

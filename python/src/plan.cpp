@@ -199,26 +199,9 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
   signals.raiseIfInterrupted();
 
   nlohmann::ordered_json j = apps::planToJson(lattice, result);
-  nlohmann::ordered_json request = {{"scene", scene.source().describe()},
-                                    {"planner", planner.name},
-                                    {"weight", planner.weight},
-                                    {"units", units},
-                                    {"checks_per_step", checks},
-                                    {"checker", pool.choice().describe()},
-                                    {"cost_model", cost.name()},
-                                    {"heuristic", heuristic},
-                                    {"escalate_after", options.escalation.after},
-                                    {"both_ways", options.escalation.both_directions},
-                                    {"shortcut", options.shortcut},
-                                    {"start_units", lattice_task.start}};
-  if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();
-  if (const auto* g = std::get_if<ConfigurationGoal>(&lattice_task.goal)) {
-    request["goal_units"] = g->config;
-  } else {
-    const auto& g2 = std::get<EndEffectorGoal>(lattice_task.goal);
-    request["goal_xy"] = {g2.x, g2.y};
-    request["goal_tolerance"] = g2.tolerance;
-  }
+  nlohmann::ordered_json request =
+      apps::requestToJson(scene.source().describe(), planner.name, lattice,
+                          pool.choice().describe(), options, lattice_task);
   if (given) request["task_id"] = given->record.id;
   j["request"] = request;
 
