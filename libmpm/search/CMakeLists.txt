@@ -2,6 +2,7 @@
 # standard library only, so the lattice and MuJoCo layers can sit on top of it and the
 # search can be tested (and reused) without either.
 add_library(mpm_search STATIC
+  src/anytime_search.cpp
   src/best_first_search.cpp
   src/recording_problem.cpp
   src/search_problem.cpp

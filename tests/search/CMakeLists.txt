@@ -1,4 +1,5 @@
 add_executable(search_tests
+  anytime_search_test.cpp
   best_first_search_test.cpp
   chunked_vector_test.cpp
   open_list_test.cpp
