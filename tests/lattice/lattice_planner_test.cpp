@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -93,6 +94,85 @@ TEST_P(MatchesBruteForce, OnRandomToyWorlds) {
   }
   // The worlds must exercise both outcomes' code paths at least somewhat.
   EXPECT_GT(solved, 0);
+}
+
+// ARA*, eager and lazy: every iteration's path a chain of free moves to a goal at its
+// reported cost, within its weight of the brute force's optimum, no dearer than the one
+// before; the last the optimum, proven; the hook sees every solution, in order.
+TEST_P(MatchesBruteForce, AnytimeOnRandomToyWorlds) {
+  const Case c = GetParam();
+  std::mt19937 rng(1000 * c.links + c.units + (c.xy ? 7 : 0) +
+                   (c.checks == 4 ? 0 : 100 * c.checks));
+  const CostModel cost = c.smoothness < 0 ? CostModel::unit() : CostModel::smooth(c.smoothness);
+  const Lattice lattice(c.units, test::toyJointRanges(c.links));
+  for (int trial = 0; trial < c.trials; ++trial) {
+    ToyArm arm(std::vector<double>(c.links, 2.0 / c.links),
+               ToyArm::randomDiscs(rng, 6, 2.2, 0.1, 0.4));
+    const ArmReach reach{arm.reachFromJoint(), {0.0, 0.0}};
+    LatticeTask task;
+    task.start = randomFree(rng, lattice, arm);
+    std::function<bool(const LatticeConfig&)> is_goal;
+    if (c.xy) {
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      const double rad = 1.95 * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
+      EndEffectorGoal g{rad * std::cos(phi), rad * std::sin(phi), 0.1};
+      task.goal = g;
+      is_goal = [&arm, &lattice, g](const LatticeConfig& q) {
+        auto r = lattice.toRadians(q);
+        auto e = arm.endEffector(r.data());
+        return std::hypot(e[0] - g.x, e[1] - g.y) <= g.tolerance;
+      };
+    } else {
+      const LatticeConfig goal = randomFree(rng, lattice, arm);
+      task.goal = ConfigurationGoal{goal};
+      is_goal = [goal](const LatticeConfig& q) { return q == goal; };
+    }
+    const BruteForceWorld w = worldOf(lattice, c.checks, cost);
+    const auto optimal = test::bruteForceCost(arm, w, task.start, is_goal);
+
+    for (bool lazy : {false, true}) {
+      SCOPED_TRACE("trial " + std::to_string(trial) + (lazy ? " lazy" : " eager"));
+      LatticePlannerOptions options;
+      options.problem.checks_per_step = c.checks;
+      options.problem.cost = cost;
+      options.search.lazy = lazy;
+      options.anytime.enabled = true;
+      options.anytime.initial_weight = 4.0;
+      options.anytime.weight_step = 1.0;
+      std::vector<std::pair<AnytimeSolution, std::vector<LatticeConfig>>> seen;
+      LatticePlanHooks hooks;
+      hooks.on_solution = [&](const AnytimeSolution& s, const std::vector<LatticeConfig>& path) {
+        seen.emplace_back(s, path);
+      };
+      const LatticePlan plan = planOnLattice(lattice, arm, reach, task, options, hooks);
+      if (!optimal) {
+        EXPECT_EQ(plan.search.status, SearchStatus::kNoPath);
+        EXPECT_TRUE(seen.empty());
+        continue;
+      }
+      ASSERT_EQ(plan.search.status, SearchStatus::kSolved);
+      ASSERT_EQ(seen.size(), plan.solutions.size());
+      ASSERT_FALSE(seen.empty());
+      double last = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < seen.size(); ++i) {
+        const auto& [s, path] = seen[i];
+        SCOPED_TRACE("solution " + std::to_string(i) + " at w " + std::to_string(s.weight));
+        EXPECT_EQ(s.cost, plan.solutions[i].cost);
+        EXPECT_EQ(s.weight, plan.solutions[i].weight);
+        EXPECT_EQ(s.path, plan.solutions[i].path);
+        LatticePlan one;
+        one.path = path;
+        EXPECT_NEAR(verifiedCost(one, arm, w, is_goal), s.cost, 1e-9);
+        EXPECT_LE(s.cost, s.weight * *optimal + 1e-9);
+        EXPECT_LE(s.cost, last);
+        last = s.cost;
+      }
+      EXPECT_NEAR(plan.search.cost, *optimal, 1e-9);
+      EXPECT_TRUE(plan.proven_optimal);
+      EXPECT_EQ(plan.path, seen.back().second);
+      EXPECT_FALSE(plan.shortcut);
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Lattice, MatchesBruteForce,

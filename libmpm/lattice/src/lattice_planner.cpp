@@ -276,14 +276,39 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
   auto on_restart = [&recorder] {
     if (recorder) recorder->clearTree();
   };
-  plan.search = searchWithEscalation({problem, *searched, plan.start_key}, options.search,
-                                     escalation, &outcome, on_restart, backward);
+  if (options.anytime.enabled) {
+    AnytimeOptions anytime;
+    anytime.initial_weight = options.anytime.initial_weight;
+    anytime.weight_step = options.anytime.weight_step;
+    anytime.search = options.search;
+    // As searchWithEscalation: the limits reach the heuristic's own searches too.
+    const HeuristicStop heuristic_stop(problem, stopOrDeadline(options.search, 1));
+    AnytimeCallback on_solution;
+    if (hooks.on_solution) {
+      on_solution = [&](const AnytimeSolution& solution) {
+        std::vector<LatticeConfig> path;
+        for (StateKey key : solution.path) path.push_back(lattice.decode(key));
+        hooks.on_solution(solution, path);
+      };
+    }
+    AnytimeResult result = anytimeSearch(*searched, plan.start_key, anytime, on_solution);
+    plan.search = std::move(result.search);
+    plan.solutions = std::move(result.solutions);
+    plan.proven_optimal = result.proven_optimal;
+    plan.weight = result.weight;
+  } else {
+    plan.search = searchWithEscalation({problem, *searched, plan.start_key}, options.search,
+                                       escalation, &outcome, on_restart, backward);
+    plan.weight = options.search.weight;
+    plan.proven_optimal =
+        plan.search.status == SearchStatus::kSolved && options.search.weight == 1.0;
+  }
   plan.escalated = outcome.escalated;
   plan.backward = outcome.backward;
   plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
   if (recorder) plan.tree = recorder->takeTreeEdges();
   plan.search_cost = plan.search.cost;
-  if (options.shortcut && options.search.weight > 1.0 &&
+  if (options.shortcut && !options.anytime.enabled && options.search.weight > 1.0 &&
       plan.search.status == SearchStatus::kSolved) {
     PathShortcutOptions limits = options.shortcut_limits;
     limits.stop = stopOrDeadline(options.search);

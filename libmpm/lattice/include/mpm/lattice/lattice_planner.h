@@ -1,10 +1,10 @@
 #pragma once
 // One call from a task to a plan: validates the task, builds the LatticeProblem, runs the
-// best-first search (PrefixEscalation), shortcuts a Weighted A* path and turns keys back
-// into configurations. `mpm plan` calls it as it is; the OMPL planner (mpm::bridge::
-// LatticePlanner) calls it with LatticePlanHooks for what only it has (goals the lattice
-// does not know, off-lattice start and goal states, progress counters, the search tree),
-// so both run the same steps with the same messages.
+// best-first search (PrefixEscalation) or ARA* (LatticeAnytime), shortcuts a Weighted A* path
+// and turns keys back into configurations. `mpm plan` calls it as it is; the OMPL planner
+// (mpm::bridge:: LatticePlanner) calls it with LatticePlanHooks for what only it has (goals the
+// lattice does not know, off-lattice start and goal states, progress counters, the search tree), so
+// both run the same steps with the same messages.
 
 #include <array>
 #include <atomic>
@@ -19,6 +19,7 @@
 #include "mpm/lattice/lattice_problem.h"
 #include "mpm/lattice/path_shortcut.h"
 #include "mpm/lattice/task.h"
+#include "mpm/search/anytime_search.h"
 #include "mpm/search/best_first_search.h"
 #include "mpm/search/recording_problem.h"
 
@@ -54,10 +55,27 @@ struct PrefixEscalation {
   unsigned fair_share = 16;                      ///< >= 1: see above
 };
 
+/// ARA* (mpm/search/anytime_search.h) in place of one search: a first path at
+/// `initial_weight`, then better ones at weights `weight_step` lower, down to the optimum at
+/// 1, each reported as found (LatticePlanHooks::on_solution). No PrefixEscalation: ARA*'s
+/// iterations share one open list and one state table, which a restart with another
+/// heuristic would throw away, and a search from the goal would need its own ARA*; the
+/// problem's prefix heuristic (LatticeProblemOptions::prefix_cells) serves every iteration.
+/// No shortcut either: the iterations improve the path themselves, and a shortcut of one
+/// iteration's path could come out cheaper than the next iteration's, so that the reported
+/// costs would no longer fall monotonically.
+struct LatticeAnytime {
+  bool enabled = false;
+  double initial_weight = AnytimeOptions::kDefaultInitialWeight;
+  double weight_step = AnytimeOptions::kDefaultWeightStep;
+};
+
 struct LatticePlannerOptions {
   LatticeProblemOptions problem;
+  /// The search's weight (ignored by ARA*), lazy evaluation and limits.
   SearchOptions search;
-  PrefixEscalation escalation;
+  PrefixEscalation escalation;  ///< not with ARA*
+  LatticeAnytime anytime;
   /// Shortcut the path of a Weighted A* search (search.weight > 1), which detours where the
   /// weighted heuristic drew the search on (path_shortcut.h). At w = 1 (A*, Lazy A*) the
   /// path is optimal already: nothing could be gained, so nothing is done.
@@ -87,6 +105,9 @@ struct LatticePlanHooks {
   /// Record the tree of the search from the start into LatticePlan::tree (the last run's,
   /// when it started over).
   bool record_tree = false;
+  /// ARA* (LatticeAnytime): called with every iteration's solution and its path, start
+  /// first, as soon as the iteration ends (from the search's thread, the search waiting).
+  std::function<void(const AnytimeSolution&, const std::vector<LatticeConfig>& path)> on_solution;
 
   bool watches() const { return is_goal || expansions || edge_evaluations || record_tree; }
 };
@@ -112,6 +133,13 @@ struct LatticePlan {
   /// Whether the plan was found by the search from the goal (PrefixEscalation); its path is
   /// given start first all the same.
   bool backward = false;
+  /// Whether the plan's cost is the lattice's optimum, proven: A* or Lazy A* (w = 1) solved,
+  /// or ARA* whose last iteration proved its bound 1 (not one stopped before).
+  bool proven_optimal = false;
+  /// The weight searched at: the search's, or that of ARA*'s iteration last run.
+  double weight = 1.0;
+  /// ARA*: every iteration's solution, in order (paths as keys); the plan is the last.
+  std::vector<AnytimeSolution> solutions;
 };
 
 /// What the planner needs to know of the arm's geometry besides collisions.
