@@ -1,5 +1,6 @@
 #include "mpm/bridge/lattice_planner.h"
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/config.h>
@@ -66,11 +67,10 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si) : ob::Planner(
   // reverse sample the same ones, but for their two valid ends), and the joins are checked
   // from the start and towards the goal: no motion is assumed valid from its reverse.
   specs_.directed = true;
-  specs_.optimizingPaths = true;  // A* and Lazy A* (w = 1): optimal on the lattice
   specs_.approximateSolutions = false;
   specs_.provingSolutionNonExistence = false;  // only on the lattice, see the header
   specs_.multithreaded = false;
-  specs_.canReportIntermediateSolutions = false;
+  updateSpecs();
 
   declareParam<double>("weight", this, &LatticePlanner::setWeight, &LatticePlanner::getWeight,
                        "1.:0.1:10.");
@@ -101,6 +101,12 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si) : ob::Planner(
                      "0,1");
   declareParam<bool>("export_tree", this, &LatticePlanner::setExportTree,
                      &LatticePlanner::getExportTree, "0,1");
+  declareParam<bool>("anytime", this, &LatticePlanner::setAnytime, &LatticePlanner::getAnytime,
+                     "0,1");
+  declareParam<double>("initial_weight", this, &LatticePlanner::setInitialWeight,
+                       &LatticePlanner::getInitialWeight, "1.:0.5:10.");
+  declareParam<double>("weight_step", this, &LatticePlanner::setWeightStep,
+                       &LatticePlanner::getWeightStep, "0.1:0.1:5.");
 
   addPlannerProgressProperty("expansions INTEGER",
                              [this] { return std::to_string(expansions_.load()); });
@@ -108,6 +114,14 @@ LatticePlanner::LatticePlanner(const ob::SpaceInformationPtr& si) : ob::Planner(
                              [this] { return std::to_string(edge_evaluations_.load()); });
   addPlannerProgressProperty("best cost REAL",
                              [this] { return ompl::toString(best_cost_.load()); });
+  addPlannerProgressProperty("current weight REAL",
+                             [this] { return ompl::toString(current_weight_.load()); });
+}
+
+void LatticePlanner::updateSpecs() {
+  // Optimal on the lattice at w = 1; ARA* ends there, improving its path on the way.
+  specs_.optimizingPaths = anytime_ || weight_ == 1.0;
+  specs_.canReportIntermediateSolutions = anytime_;
 }
 
 LatticePlanner::~LatticePlanner() { clear(); }
@@ -118,7 +132,28 @@ void LatticePlanner::setWeight(double weight) {
                                 ompl::toString(weight));
   }
   weight_ = weight;
-  specs_.optimizingPaths = weight_ == 1.0;
+  updateSpecs();
+}
+
+void LatticePlanner::setAnytime(bool on) {
+  anytime_ = on;
+  updateSpecs();
+}
+
+void LatticePlanner::setInitialWeight(double weight) {
+  if (!std::isfinite(weight) || !(weight >= 1.0)) {
+    throw std::invalid_argument("initial_weight must be a finite number >= 1, got " +
+                                ompl::toString(weight));
+  }
+  initial_weight_ = weight;
+}
+
+void LatticePlanner::setWeightStep(double step) {
+  if (!std::isfinite(step) || !(step > 0.0)) {
+    throw std::invalid_argument("weight_step must be a finite number > 0, got " +
+                                ompl::toString(step));
+  }
+  weight_step_ = step;
 }
 
 void LatticePlanner::setLazy(bool lazy) { lazy_ = lazy; }
@@ -204,6 +239,7 @@ void LatticePlanner::clear() {
   expansions_ = 0;
   edge_evaluations_ = 0;
   best_cost_ = std::numeric_limits<double>::infinity();
+  current_weight_ = anytime_ ? initial_weight_ : weight_;
 }
 
 ob::PlannerStatus LatticePlanner::fail(ob::PlannerStatus status, SearchStatus search_status,
@@ -371,6 +407,61 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   options.escalation.both_directions = both_ways_;
   options.shortcut = shortcut_;
 
+  // The path of lattice configurations from the exact start (joined to the lattice when off
+  // it, otherwise in place of the lattice point: they differ by rounding only) to the exact
+  // goal state, if the goal is one.
+  auto makePath = [&](const std::vector<LatticeConfig>& configs) {
+    auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+    for (const LatticeConfig& c : configs) {
+      toState(c, scratch.get());
+      path->append(scratch.get());
+    }
+    if (hooks.join_start) {
+      path->prepend(start);
+    } else {
+      si_->copyState(path->getState(0), start);
+    }
+    if (exact_goal != nullptr) {
+      const bool join_goal = jointGaps(lattice, configs.back(), goal_q).max > kOnLattice;
+      // A one-state lattice path already holds the start: never overwrite it.
+      if (join_goal || (configs.size() == 1 && !hooks.join_start)) {
+        path->append(exact_goal);
+      } else {
+        si_->copyState(path->getState(path->getStateCount() - 1), exact_goal);
+      }
+    }
+    return path;
+  };
+
+  // ARA*: every cheaper path is published as soon as it is found, and one that satisfies the
+  // problem's objective ends the search.
+  const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
+  bool satisfied = false;
+  if (anytime_) {
+    options.anytime.enabled = true;
+    options.anytime.initial_weight = initial_weight_;
+    options.anytime.weight_step = weight_step_;
+    options.search.stop = [&ptc, &satisfied] { return satisfied || ptc(); };
+    hooks.on_solution = [&](const AnytimeSolution& solution,
+                            const std::vector<LatticeConfig>& configs) {
+      current_weight_ = solution.proven_optimal ? solution.weight
+                                                : nextAnytimeWeight(solution.weight, weight_step_);
+      if (!(solution.cost < best_cost_.load())) return;  // no better than the last one
+      auto path = makePath(configs);
+      best_cost_ = solution.cost;
+      pdef_->addSolutionPath(path, false, 0.0, getName());
+      const ob::Cost path_cost = objective ? path->cost(objective) : ob::Cost(path->length());
+      if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
+        const std::vector<ob::State*>& states = path->getStates();
+        report(this, std::vector<const ob::State*>(states.begin(), states.end()), path_cost);
+      }
+      OMPL_INFORM("%s: lattice cost %g at weight %g (bound %g), %llu expansions", getName().c_str(),
+                  solution.cost, solution.weight, solution.bound,
+                  static_cast<unsigned long long>(solution.expansions));
+      satisfied = objective && objective->isSatisfied(path_cost);
+    };
+  }
+
   plan_ = planOnLattice(lattice, *checker, reach, task, options, hooks);
   // The join to an off-lattice start is part of every searched tree, solved or not.
   if (hooks.join_start && plan_.search.status != SearchStatus::kInvalidStart) {
@@ -388,35 +479,22 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     default:  // the time limit or the termination condition, max_expansions, max_memory_mb
       return fail(ob::PlannerStatus::TIMEOUT, plan_.search.status, plan_.message);
   }
-  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-  for (const LatticeConfig& c : plan_.path) {
-    toState(c, scratch.get());
-    path->append(scratch.get());
+  if (exact_goal != nullptr && jointGaps(lattice, plan_.path.back(), goal_q).max > kOnLattice) {
+    exact_goal_ = si_->cloneState(exact_goal);
   }
-  // The path starts and ends at the exact states: joined to the lattice when off it,
-  // otherwise in place of the lattice point (they differ by rounding only).
-  if (hooks.join_start) {
-    path->prepend(start);
-  } else {
-    si_->copyState(path->getState(0), start);
+  // The anytime search has published its best path already.
+  if (!anytime_) {
+    pdef_->addSolutionPath(makePath(plan_.path), false, 0.0, getName());
+    best_cost_ = plan_.search.cost;
   }
-  if (exact_goal != nullptr) {
-    const bool join_goal = jointGaps(lattice, plan_.path.back(), goal_q).max > kOnLattice;
-    // A one-state lattice path already holds the start: never overwrite it.
-    if (join_goal || (plan_.path.size() == 1 && !hooks.join_start)) {
-      path->append(exact_goal);
-    } else {
-      si_->copyState(path->getState(path->getStateCount() - 1), exact_goal);
-    }
-    if (join_goal) exact_goal_ = si_->cloneState(exact_goal);
-  }
-  best_cost_ = plan_.search.cost;
-  pdef_->addSolutionPath(path, false, 0.0, getName());
   const SearchStats& stats = plan_.search.stats;
-  OMPL_INFORM("%s: solved, lattice cost %g (search %g), %llu expansions, %llu collision checks",
-              getName().c_str(), plan_.search.cost, plan_.search_cost,
-              static_cast<unsigned long long>(stats.expansions),
-              static_cast<unsigned long long>(stats.collision_checks));
+  OMPL_INFORM(
+      "%s: solved, lattice cost %g (search %g)%s at weight %g, %llu expansions, %llu collision "
+      "checks",
+      getName().c_str(), plan_.search.cost, plan_.search_cost,
+      plan_.proven_optimal ? ", proven optimal" : "", plan_.weight,
+      static_cast<unsigned long long>(stats.expansions),
+      static_cast<unsigned long long>(stats.collision_checks));
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
@@ -433,6 +511,11 @@ void LatticePlanner::getPlannerData(ob::PlannerData& data) const {
   data.properties["collision_checks INTEGER"] = std::to_string(stats.collision_checks);
   data.properties["lattice_exhausted BOOLEAN"] = status == SearchStatus::kNoPath ? "1" : "0";
   data.properties["search_status VARCHAR"] = toString(status);
+  data.properties["proven_optimal BOOLEAN"] = plan_.proven_optimal ? "1" : "0";
+  data.properties["final_weight REAL"] = ompl::toString(plan_.weight);
+  data.properties["solutions INTEGER"] = std::to_string(anytime_ ? plan_.solutions.size()
+                                                        : status == SearchStatus::kSolved ? 1
+                                                                                          : 0);
   if (status == SearchStatus::kSolved) {
     data.properties["lattice_cost REAL"] = ompl::toString(best_cost_.load());
     data.properties["search_cost REAL"] = ompl::toString(plan_.search_cost);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/SimpleSetup.h>
 
@@ -331,7 +332,10 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
                                                                    {"prefix_heuristic", "0"},
                                                                    {"shortcut", "0"},
                                                                    {"time_limit", "2.5"},
-                                                                   {"export_tree", "0"}};
+                                                                   {"export_tree", "0"},
+                                                                   {"anytime", "1"},
+                                                                   {"initial_weight", "4.5"},
+                                                                   {"weight_step", "0.25"}};
   std::vector<std::string> names;
   planner.params().getParamNames(names);
   EXPECT_EQ(names.size(), values.size());
@@ -363,7 +367,10 @@ TEST_F(LatticePlannerTest, ParametersRoundTripAsStrings) {
                                                         {"cost_model", "manhattan"},
                                                         {"smoothness", "-1"},
                                                         {"goal_tolerance", "-0.1"},
-                                                        {"max_memory_mb", "-3"}}) {
+                                                        {"max_memory_mb", "-3"},
+                                                        {"initial_weight", "0.5"},
+                                                        {"weight_step", "0"},
+                                                        {"weight_step", "-1"}}) {
     const std::string before = param(planner, name);
     EXPECT_FALSE(planner.params().setParam(name, value)) << name << " = " << value;
     EXPECT_EQ(param(planner, name), before) << name;
@@ -436,6 +443,11 @@ TEST_F(LatticePlannerTest, SpecsAreHonest) {
   EXPECT_FALSE(planner.getSpecs().optimizingPaths);
   planner.setWeight(1.0);
   EXPECT_TRUE(planner.getSpecs().optimizingPaths);
+  EXPECT_FALSE(planner.getSpecs().canReportIntermediateSolutions);
+  planner.setWeight(2.0);
+  planner.setAnytime(true);  // ARA*: improves its path to the optimum
+  EXPECT_TRUE(planner.getSpecs().optimizingPaths);
+  EXPECT_TRUE(planner.getSpecs().canReportIntermediateSolutions);
 }
 
 TEST_F(LatticePlannerTest, SolveClearSolveAndSolveTwice) {
@@ -798,6 +810,132 @@ TEST_F(LatticePlannerTest, GoalToleranceAcceptsLatticePointsNearTheGoal) {
   ASSERT_TRUE(reference.has_value());
   EXPECT_EQ(planner_->latticeCost(), *reference);
   EXPECT_LT(planner_->latticeCost(), test::kCfgCost);
+}
+
+//---- Anytime (ARA*) ----------------------------------------------------------------------
+
+class AnytimeLatticePlannerTest : public LatticePlannerTest {
+ protected:
+  /// The paper's first 2-link task, whose Weighted A* paths detour (see the shortcut test).
+  std::unique_ptr<og::SimpleSetup> detourSetup() {
+    const auto scene = mujoco::Scene::load(mujoco::SceneSource::fromParts(
+        scenePath("robots/arm2_cylinder.xml"), scenePath("maps/experiment_first.xml")));
+    si_ = makeSpaceInformation(scene);
+    auto ss = cfgSetup(si_, {0.0, 0.0}, {-57 * kDelta, 21 * kDelta});
+    planner_->setAnytime(true);
+    planner_->setInitialWeight(3.0);
+    planner_->setWeightStep(0.5);
+    ss->setup();
+    return ss;
+  }
+
+  struct Reported {
+    double cost;     ///< the objective's (path length, radians)
+    double lattice;  ///< latticePathCost of the states
+    std::size_t states;
+  };
+
+  ob::SpaceInformationPtr si_;
+};
+
+// Every cheaper path reaches the problem definition and the intermediate-solution callback,
+// in the order found; the last one is the optimum, proven, and the solution path.
+TEST_F(AnytimeLatticePlannerTest, ReportsEveryCheaperPathInOrder) {
+  auto ss = detourSetup();
+  std::vector<Reported> reported;
+  ss->getProblemDefinition()->setIntermediateSolutionCallback(
+      [&](const ob::Planner* planner, const std::vector<const ob::State*>& states, ob::Cost cost) {
+        EXPECT_EQ(planner, planner_.get());
+        og::PathGeometric path(si_);
+        for (const ob::State* state : states) path.append(state);
+        reported.push_back({cost.value(), latticePathCost(path), states.size()});
+      });
+  ASSERT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION) << planner_->message();
+  EXPECT_TRUE(planner_->provenOptimal());
+
+  // The solutions ARA*'s iterations found, the strictly cheaper ones published.
+  std::vector<double> cheaper;
+  for (const AnytimeSolution& s : planner_->anytimeSolutions()) {
+    if (cheaper.empty() || s.cost < cheaper.back()) cheaper.push_back(s.cost);
+  }
+  ASSERT_GE(cheaper.size(), 2u) << "the task must improve at least once";
+  ASSERT_EQ(reported.size(), cheaper.size());
+  EXPECT_EQ(ss->getProblemDefinition()->getSolutionCount(), cheaper.size());
+  for (std::size_t i = 0; i < reported.size(); ++i) {
+    SCOPED_TRACE("solution " + std::to_string(i));
+    // Start and goal are lattice points: the path length is the lattice cost in radians.
+    EXPECT_NEAR(reported[i].lattice, cheaper[i], 1e-9);
+    EXPECT_NEAR(reported[i].cost, cheaper[i] * kDelta, 1e-9);
+    EXPECT_EQ(reported[i].states, static_cast<std::size_t>(cheaper[i]) + 1);
+  }
+
+  // The optimum: A* on the same task.
+  LatticePlanner astar(si_);
+  astar.setProblemDefinition(ss->getProblemDefinition());
+  ASSERT_EQ(astar.solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(planner_->latticeCost(), astar.latticeCost());
+  EXPECT_EQ(cheaper.back(), astar.latticeCost());
+  EXPECT_NEAR(latticePathCost(ss->getSolutionPath()), astar.latticeCost(), 1e-9);
+  expectValidAtEightChecks(si_, ss->getSolutionPath());
+
+  ob::PlannerData data(si_);
+  planner_->getPlannerData(data);
+  EXPECT_EQ(data.properties["proven_optimal BOOLEAN"], "1");
+  EXPECT_EQ(data.properties["final_weight REAL"],
+            ompl::toString(planner_->anytimeSolutions().back().weight));
+  EXPECT_EQ(data.properties["solutions INTEGER"],
+            std::to_string(planner_->anytimeSolutions().size()));
+  const auto& progress = planner_->getPlannerProgressProperties();
+  ASSERT_EQ(progress.count("current weight REAL"), 1u);
+  EXPECT_EQ(std::stod(progress.at("current weight REAL")()),
+            planner_->anytimeSolutions().back().weight);
+}
+
+// A published path that satisfies the objective's cost threshold ends the search: the
+// lattice cost in units maps exactly onto the path length in radians (x 2 pi / units).
+TEST_F(AnytimeLatticePlannerTest, StopsOnceTheObjectiveIsSatisfied) {
+  auto ss = detourSetup();
+  ASSERT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION);
+  const double first = planner_->anytimeSolutions().front().cost;
+  const double optimum = planner_->latticeCost();
+  ASSERT_GT(first, optimum);
+
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+  objective->setCostThreshold(ob::Cost(first * kDelta + 1e-6));
+  ss->getProblemDefinition()->setOptimizationObjective(objective);
+  ss->getProblemDefinition()->clearSolutionPaths();
+  ASSERT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(planner_->anytimeSolutions().size(), 1u);
+  EXPECT_EQ(planner_->latticeCost(), first);
+  EXPECT_FALSE(planner_->provenOptimal());
+  EXPECT_EQ(planner_->searchStatus(), SearchStatus::kSolved);
+}
+
+// Stopped between iterations: the best path so far, EXACT_SOLUTION, not proven optimal.
+TEST_F(AnytimeLatticePlannerTest, StoppedBetweenIterationsKeepsTheBestSoFar) {
+  auto ss = detourSetup();
+  bool reported = false;
+  ss->getProblemDefinition()->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>&, ob::Cost) { reported = true; });
+  const ob::PlannerTerminationCondition once_reported([&] { return reported; });
+  ASSERT_EQ(planner_->solve(once_reported), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_FALSE(planner_->provenOptimal());
+  ASSERT_EQ(planner_->anytimeSolutions().size(), 1u);
+  EXPECT_EQ(planner_->latticeCost(), planner_->anytimeSolutions().front().cost);
+  EXPECT_EQ(ss->getProblemDefinition()->getSolutionCount(), 1u);
+  EXPECT_EQ(planner_->currentWeight(), 2.5);  // the iteration it stopped in
+  ob::PlannerData data(si_);
+  planner_->getPlannerData(data);
+  EXPECT_EQ(data.properties["proven_optimal BOOLEAN"], "0");
+}
+
+// Stopped before any path: TIMEOUT, as the other searches.
+TEST_F(AnytimeLatticePlannerTest, StoppedBeforeAnyPathIsATimeout) {
+  auto ss = detourSetup();
+  EXPECT_EQ(planner_->solve(ob::PlannerTerminationCondition([] { return true; })),
+            ob::PlannerStatus::TIMEOUT);
+  EXPECT_TRUE(planner_->anytimeSolutions().empty());
+  EXPECT_EQ(ss->getProblemDefinition()->getSolutionCount(), 0u);
 }
 
 }  // namespace

@@ -33,6 +33,15 @@
 // move checked as the search checks its edges), unless the parameter shortcut is 0; the
 // time it takes is part of solve(). At weight 1 the path is optimal and stays as it is.
 //
+// Anytime (parameter anytime, ARA*: mpm/search/anytime_search.h): a first path at
+// initial_weight, then the weight lowered by weight_step per iteration down to 1, every
+// cheaper path handed to ProblemDefinition::addSolutionPath and to the intermediate-solution
+// callback as soon as it is found (specs_.canReportIntermediateSolutions), until the lattice
+// optimum is proven, the termination condition fires, or the problem's optimization
+// objective is satisfied by a published path (OptimizationObjective::isSatisfied of the
+// path's cost under that objective). A stopped anytime search with a path is EXACT_SOLUTION
+// all the same; provenOptimal() says whether its cost was proven optimal.
+//
 // Statuses: EXACT_SOLUTION; TIMEOUT when the termination condition (polled before every
 // expansion), max_expansions or max_memory_mb stopped the search; INVALID_START and
 // INVALID_GOAL; and, when the reachable lattice was exhausted without reaching the goal,
@@ -79,6 +88,8 @@ class LatticePlanner : public ompl::base::Planner {
   /// "expansions INTEGER", "generated INTEGER",
   /// "edge_evaluations INTEGER", "collision_checks INTEGER" (the search's), "lattice_cost REAL" and
   /// "search_cost REAL" (when solved: the path's cost and the search's, before the shortcut),
+  /// "proven_optimal BOOLEAN", "final_weight REAL" (the last weight searched at), "solutions
+  /// INTEGER" (paths found: ARA*'s iterations, 1 or 0 otherwise),
   /// "shortcut_edge_checks INTEGER", "shortcut_collision_checks INTEGER" and "shortcut_time REAL"
   /// (seconds; when the path was shortcut), "lattice_exhausted BOOLEAN" and "search_status
   /// VARCHAR". The graph is the search tree from the start and the solution path from start to goal
@@ -130,6 +141,13 @@ class LatticePlanner : public ompl::base::Planner {
   std::uint64_t getMaxExpansions() const { return max_expansions_; }
   void setMaxMemoryMb(double mb);  ///< search memory limit in MiB; 0: unlimited
   double getMaxMemoryMb() const { return max_memory_mb_; }
+  /// ARA* instead of one search (see above); `weight` is then unused.
+  void setAnytime(bool on);
+  bool getAnytime() const { return anytime_; }
+  void setInitialWeight(double weight);  ///< ARA*'s first weight, >= 1
+  double getInitialWeight() const { return initial_weight_; }
+  void setWeightStep(double step);  ///< how much ARA*'s weight falls per iteration, > 0
+  double getWeightStep() const { return weight_step_; }
   /// Whether getPlannerData exports the whole search tree (true) or the path only; the tree
   /// costs memory while searching and time when exported.
   void setExportTree(bool on) { export_tree_ = on; }
@@ -152,11 +170,20 @@ class LatticePlanner : public ompl::base::Planner {
   const std::string& checkerName() const { return checker_name_; }
   /// Lattice cost of the last solution (in units of the cost model), infinity if none.
   double latticeCost() const { return best_cost_.load(); }
+  /// Whether the last solve's cost is the lattice optimum, proven: weight 1, or an anytime
+  /// search that ran until its bound reached 1.
+  bool provenOptimal() const { return plan_.proven_optimal; }
+  /// The last anytime solve's solutions, one per iteration, in order (paths as lattice keys).
+  const std::vector<AnytimeSolution>& anytimeSolutions() const { return plan_.solutions; }
+  /// The weight being searched at (while solve() runs) or searched at last.
+  double currentWeight() const { return current_weight_.load(); }
 
  private:
   ompl::base::PlannerStatus fail(ompl::base::PlannerStatus status, SearchStatus search_status,
                                  const std::string& message);
   void freeTreeStates() const;
+  /// specs_.optimizingPaths and canReportIntermediateSolutions, from weight and anytime.
+  void updateSpecs();
 
   double weight_ = 1.0;
   bool lazy_ = false;
@@ -173,6 +200,9 @@ class LatticePlanner : public ompl::base::Planner {
   bool both_ways_ = PrefixEscalation{}.both_directions;
   double max_memory_mb_ = 0.0;
   bool export_tree_ = true;
+  bool anytime_ = false;
+  double initial_weight_ = AnytimeOptions::kDefaultInitialWeight;
+  double weight_step_ = AnytimeOptions::kDefaultWeightStep;
 
   // The last solve.
   bool has_run_ = false;
@@ -188,6 +218,7 @@ class LatticePlanner : public ompl::base::Planner {
   std::atomic<std::uint64_t> expansions_{0};
   std::atomic<std::uint64_t> edge_evaluations_{0};
   std::atomic<double> best_cost_{std::numeric_limits<double>::infinity()};
+  std::atomic<double> current_weight_{1.0};
 
   // States the exported PlannerData points to, made on demand and kept until clear().
   mutable std::unordered_map<StateKey, ompl::base::State*> tree_states_;
