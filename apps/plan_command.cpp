@@ -23,7 +23,8 @@ constexpr double kRangeSlack = 1e-9;   // radians, as the lattice allows
 
 const char kUsage[] =
     "usage: mpm plan [scene options] --start a,b,... (--goal c,d,... | --goal-xy x,y\n"
-    "                [--goal-tolerance E]) [--planner astar|wastar|lazy-astar] [--weight W]\n"
+    "                [--goal-tolerance E]) [--planner astar|wastar|lazy-astar|arastar|\n"
+    "                lazy-arastar] [--weight W] [--initial-weight W] [--weight-step D]\n"
     "                [--units U] [--checks-per-step C] [--cost unit|smooth] [--smoothness c]\n"
     "                [--heuristic prefix|l1] [--escalate-after N] [--one-way] [--no-shortcut]\n"
     "                [--time-limit S] [--max-expansions N] [--memory-limit MB] [--json]\n"
@@ -31,8 +32,14 @@ const char kUsage[] =
     "Plans on the lattice of joint angles (U steps per turn) from --start to a goal\n"
     "configuration (--goal, radians) or an end-effector point (--goal-xy, metres).\n"
     "Angles are snapped to the nearest lattice value.\n\n"
-    "  --planner P           astar (default, w = 1), wastar (default w = 2), lazy-astar\n"
+    "  --planner P           astar (default, w = 1), wastar (default w = 2), lazy-astar,\n"
+    "                        arastar (ARA*: a first path at --initial-weight, then better\n"
+    "                        ones at weights --weight-step lower, down to the optimum at\n"
+    "                        w = 1 or the time limit; every one in the JSON's solutions),\n"
+    "                        lazy-arastar (ARA*, edges checked when popped)\n"
     "  --weight W            heuristic weight >= 1\n"
+    "  --initial-weight W    ARA*'s first weight >= 1 (default 3)\n"
+    "  --weight-step D       how much ARA*'s weight falls per iteration, > 0 (default 0.5)\n"
     "  --units U             lattice steps per full turn, even, >= 4 (default 256)\n"
     "  --checks-per-step C   collision checks per unit move (default 8)\n"
     "  --checker K           native (default: the native planar checker where the model\n"
@@ -66,8 +73,10 @@ const char kUsage[] =
 
 struct PlannerChoice {
   bool lazy;
-  double weight;
+  double weight;  ///< ARA*: its initial weight
   std::string name;
+  bool anytime = false;
+  double weight_step = AnytimeOptions::kDefaultWeightStep;
 };
 
 PlannerChoice choosePlanner(const cli::Arguments& args) {
@@ -82,9 +91,20 @@ PlannerChoice choosePlanner(const cli::Arguments& args) {
   } else if (name == "lazy-astar") {
     p.lazy = true;
     p.weight = args.number("weight", 1.0, 1.0, 1e9);
+  } else if (name == "arastar" || name == "lazy-arastar") {
+    if (args.has("weight")) {
+      throw cli::UsageError("--planner " + name + " lowers its weight: use --initial-weight");
+    }
+    p.lazy = name == "lazy-arastar";
+    p.anytime = true;
+    p.weight = args.number("initial-weight", AnytimeOptions::kDefaultInitialWeight, 1.0, 1e9);
+    p.weight_step = args.number("weight-step", AnytimeOptions::kDefaultWeightStep, 1e-9, 1e9);
   } else {
     throw cli::UsageError("--planner: unknown planner '" + name +
-                          "' (expected astar, wastar or lazy-astar)");
+                          "' (expected astar, wastar, lazy-astar, arastar or lazy-arastar)");
+  }
+  if (!p.anytime && (args.has("initial-weight") || args.has("weight-step"))) {
+    throw cli::UsageError("--initial-weight and --weight-step apply to --planner arastar only");
   }
   return p;
 }
@@ -122,9 +142,20 @@ void printSummary(std::ostream& out, const LatticePlan& plan, const PlannerChoic
   } else {
     out << ": " << plan.message;
   }
-  out << "\nplanner " << planner.name << " (w = " << planner.weight << "), " << checks
-      << " checks per step\n"
-      << "expansions " << s.expansions << ", generated " << s.generated << ", edge evaluations "
+  out << "\nplanner " << planner.name;
+  if (planner.anytime) {
+    out << " (w = " << planner.weight << " down by " << planner.weight_step << ", last "
+        << plan.weight << (plan.proven_optimal ? ", proven optimal" : ", not proven optimal")
+        << "), ";
+  } else {
+    out << " (w = " << planner.weight << "), ";
+  }
+  out << checks << " checks per step\n";
+  for (const AnytimeSolution& a : plan.solutions) {
+    out << "  solution at w = " << a.weight << ": cost " << a.cost << " (bound " << a.bound << "), "
+        << a.expansions << " expansions, " << a.time_ms << " ms\n";
+  }
+  out << "expansions " << s.expansions << ", generated " << s.generated << ", edge evaluations "
       << s.edge_evaluations << ", collision checks " << s.collision_checks << "\n"
       << "time " << s.time_total_ms << " ms (collision checking " << s.time_edge_checks_ms
       << " ms), search memory " << s.memory_bytes / 1024 << " KiB\n";
@@ -141,11 +172,11 @@ void printSummary(std::ostream& out, const LatticePlan& plan, const PlannerChoic
 }
 
 int runPlan(const std::vector<std::string>& argv) {
-  std::set<std::string> valued = {"start",        "goal",       "goal-xy",    "goal-tolerance",
-                                  "planner",      "weight",     "units",      "checks-per-step",
-                                  "cost",         "smoothness", "time-limit", "max-expansions",
-                                  "memory-limit", "path-out",   "heuristic",  "escalate-after",
-                                  "checker"};
+  std::set<std::string> valued = {"start",        "goal",           "goal-xy",    "goal-tolerance",
+                                  "planner",      "weight",         "units",      "checks-per-step",
+                                  "cost",         "smoothness",     "time-limit", "max-expansions",
+                                  "memory-limit", "path-out",       "heuristic",  "escalate-after",
+                                  "checker",      "initial-weight", "weight-step"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {"json", "no-shortcut", "one-way"});
 
@@ -203,8 +234,11 @@ int runPlan(const std::vector<std::string>& argv) {
   options.escalation.after = static_cast<std::uint64_t>(escalate_after);
   options.escalation.both_directions = !args.flag("one-way");
   options.shortcut = !args.flag("no-shortcut");
-  options.search.weight = planner.weight;
+  options.search.weight = planner.anytime ? 1.0 : planner.weight;
   options.search.lazy = planner.lazy;
+  options.anytime.enabled = planner.anytime;
+  options.anytime.initial_weight = planner.weight;
+  options.anytime.weight_step = planner.weight_step;
   if (max_expansions > 0)
     options.search.max_expansions = static_cast<std::uint64_t>(max_expansions);
   options.search.deadline = deadlineIn(time_limit);
@@ -223,7 +257,7 @@ int runPlan(const std::vector<std::string>& argv) {
   nlohmann::ordered_json j = planToJson(lattice, plan);
   nlohmann::ordered_json request = {{"scene", scene->source().describe()},
                                     {"planner", planner.name},
-                                    {"weight", planner.weight},
+                                    {planner.anytime ? "initial_weight" : "weight", planner.weight},
                                     {"units", units},
                                     {"checks_per_step", checks},
                                     {"checker", checker_choice.describe()},
@@ -233,6 +267,7 @@ int runPlan(const std::vector<std::string>& argv) {
                                     {"both_ways", options.escalation.both_directions},
                                     {"shortcut", options.shortcut},
                                     {"start_units", task.start}};
+  if (planner.anytime) request["weight_step"] = planner.weight_step;
   if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();
   if (const auto* g = std::get_if<ConfigurationGoal>(&task.goal)) {
     request["goal_units"] = g->config;

@@ -49,6 +49,21 @@ nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& pla
   j["stats"]["shortcut"] = plan.shortcut ? shortcutToJson(*plan.shortcut) : nullptr;
   j["stats"]["escalated"] = plan.escalated;
   j["stats"]["backward"] = plan.backward;
+  j["proven_optimal"] = plan.proven_optimal;
+  j["weight"] = plan.weight;
+  // ARA*'s: every iteration's solution (time_ms last: a timing field, as in stats).
+  if (!plan.solutions.empty()) {
+    nlohmann::ordered_json solutions = nlohmann::ordered_json::array();
+    for (const AnytimeSolution& s : plan.solutions) {
+      solutions.push_back({{"weight", s.weight},
+                           {"bound", s.bound},
+                           {"cost", s.cost},
+                           {"expansions", s.expansions},
+                           {"proven_optimal", s.proven_optimal},
+                           {"time_ms", s.time_ms}});
+    }
+    j["solutions"] = solutions;
+  }
   return j;
 }
 

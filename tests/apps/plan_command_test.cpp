@@ -194,6 +194,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"--start 0,0 --goal 1,1 --weight 0.5 --planner wastar", 2, "--weight: 0.5"},
         BadInput{"--start 0,0 --goal 1,1 --weight 2", 2, "use --planner wastar"},
         BadInput{"--start 0,0 --goal 1,1 --planner rrt", 2, "unknown planner 'rrt'"},
+        BadInput{"--start 0,0 --goal 1,1 --planner arastar --weight 2", 2, "use --initial-weight"},
+        BadInput{"--start 0,0 --goal 1,1 --planner arastar --initial-weight 0.5", 2,
+                 "--initial-weight: 0.5"},
+        BadInput{"--start 0,0 --goal 1,1 --planner arastar --weight-step 0", 2, "--weight-step: 0"},
+        BadInput{"--start 0,0 --goal 1,1 --initial-weight 2", 2, "--planner arastar only"},
         BadInput{"--start 0,0 --goal 1,1 --units 3", 2, "--units: 3"},
         BadInput{"--start 0,0 --goal 1,1 --units 255", 2, "not even"},
         BadInput{"--start 0,0 --goal 1,1 --units abc", 2, "'abc' is not an integer"},
@@ -223,6 +228,59 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"--start 0,0 --goal 1,1 --site wrist", 1, "no site named 'wrist'"},
         BadInput{"--start 0,0 --goal 1,1 --path-out /nonexistent/dir/p.json", 1,
                  "cannot write '/nonexistent/dir/p.json'"}));
+
+// ARA*: every iteration's solution in the JSON, its weight falling by the step, its cost
+// never rising, the last the optimum A* finds (570, JsonHasTheDocumentedShape) and proven.
+// Stopped by the expansion limit after its first solution, the plan is that solution,
+// solved (exit 0) but not proven optimal.
+TEST(PlanCommand, AnytimeListsEverySolution) {
+  const std::string task = "plan " + kFirstMap + " " + kTask + " --checks-per-step 1 --json";
+  for (const char* planner : {"arastar", "lazy-arastar"}) {
+    SCOPED_TRACE(planner);
+    const auto r = runMpm(task + " --planner " + planner + " --initial-weight 4 --weight-step 1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["cost"], 570.0);
+    EXPECT_EQ(j["proven_optimal"], true);
+    EXPECT_EQ(j["weight"], 1.0);
+    EXPECT_EQ(j["request"]["initial_weight"], 4.0);
+    EXPECT_EQ(j["request"]["weight_step"], 1.0);
+    const auto& solutions = j["solutions"];
+    ASSERT_EQ(solutions.size(), 4u);
+    for (std::size_t i = 0; i < solutions.size(); ++i) {
+      const auto& s = solutions[i];
+      for (const char* key :
+           {"weight", "bound", "cost", "expansions", "proven_optimal", "time_ms"}) {
+        EXPECT_TRUE(s.contains(key)) << key;
+      }
+      EXPECT_EQ(s["weight"], 4.0 - static_cast<double>(i));
+      EXPECT_LE(s["cost"].get<double>(), s["weight"].get<double>() * 570.0);
+      EXPECT_EQ(s["proven_optimal"], i + 1 == solutions.size());
+      if (i > 0) {
+        EXPECT_LE(s["cost"].get<double>(), solutions[i - 1]["cost"].get<double>());
+        EXPECT_GE(s["expansions"].get<int>(), solutions[i - 1]["expansions"].get<int>());
+      }
+    }
+    EXPECT_EQ(solutions.back()["cost"], 570.0);
+    EXPECT_EQ(solutions.back()["expansions"], j["stats"]["expansions"]);
+
+    const int first = solutions.front()["expansions"].get<int>();
+    const auto stopped =
+        runMpm(task + " --planner " + planner + " --initial-weight 4 --weight-step 1" +
+               " --max-expansions " + std::to_string(first + 1));
+    ASSERT_EQ(stopped.exit_code, 0) << stopped.err;
+    const auto k = nlohmann::json::parse(stopped.out);
+    EXPECT_EQ(k["status"], "solved");
+    EXPECT_EQ(k["proven_optimal"], false);
+    ASSERT_GE(k["solutions"].size(), 1u);
+    EXPECT_EQ(k["cost"], k["solutions"].back()["cost"]);
+    EXPECT_GT(k["cost"].get<double>(), 570.0);
+  }
+  // A* says it too: w = 1 is optimal, and it has no solutions list.
+  const auto a = nlohmann::json::parse(runMpm(task).out);
+  EXPECT_EQ(a["proven_optimal"], true);
+  EXPECT_FALSE(a.contains("solutions"));
+}
 
 TEST(Mpm, UnknownCommandIsAUsageError) {
   const auto r = runMpm("fly");
