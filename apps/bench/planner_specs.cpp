@@ -126,6 +126,9 @@ const std::map<std::string, Factory>& registry() {
       {"lattice-wastar", lattice({{"weight", "2"}, {"lazy", "0"}})},
       {"lattice-lazy-astar", lattice({{"weight", "1"}, {"lazy", "1"}})},
       {"lattice-lazy-wastar", lattice({{"weight", "2"}, {"lazy", "1"}})},
+      // ARA*: its initial weight and step are the planner's defaults, "lattice-arastar:
+      // initial_weight=5" overrides them.
+      {"lattice-arastar", lattice({{"anytime", "1"}, {"lazy", "0"}})},
       {"rrtconnect", make<og::RRTConnect>()},
       {"rrt", make<og::RRT>()},
       {"prrt", make<og::pRRT>()},

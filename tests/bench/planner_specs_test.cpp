@@ -13,6 +13,7 @@
 
 #include "bench/planner_specs.h"
 #include "bridge_test.h"
+#include "mpm/bridge/lattice_planner.h"
 
 namespace mpm::bridge {
 namespace {
@@ -75,6 +76,23 @@ TEST(KnownPlanners, TheListIsNotEmpty) {
   EXPECT_GE(names.size(), 20u);
   EXPECT_NE(std::find(names.begin(), names.end(), "sbl"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "kpiece"), names.end());
+}
+
+class PlannerSpecsTest : public test::BridgeTest {};
+
+// lattice-arastar is the lattice planner with ARA* on: it reports intermediate solutions, and
+// its initial weight and step can be set from the list like any parameter.
+TEST_F(PlannerSpecsTest, LatticeArastarIsTheAnytimeLatticePlanner) {
+  const auto si = makeSpaceInformation(defaultScene());
+  const auto planner =
+      apps::makePlanner(apps::parsePlannerList("lattice-arastar:initial_weight=5").front(), si);
+  const auto* lattice = dynamic_cast<const LatticePlanner*>(planner.get());
+  ASSERT_NE(lattice, nullptr);
+  EXPECT_TRUE(lattice->getAnytime());
+  EXPECT_FALSE(lattice->getLazy());
+  EXPECT_EQ(lattice->getInitialWeight(), 5.0);
+  EXPECT_TRUE(planner->getSpecs().canReportIntermediateSolutions);
+  EXPECT_TRUE(planner->getSpecs().optimizingPaths);
 }
 
 }  // namespace
