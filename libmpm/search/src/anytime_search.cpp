@@ -48,6 +48,7 @@ struct Entry {
   OpenEntry e;
   double step;
 };
+static_assert(sizeof(Entry) == 40, "docs/DESIGN.md quotes 40 bytes");
 /// std::*_heap keeps the largest first: "largest" is the one that pops last.
 bool popsAfter(const Entry& a, const Entry& b) { return popsBefore(b.e, a.e); }
 
@@ -58,6 +59,7 @@ struct Extra {
   std::uint32_t closed_in = 0;  ///< the iteration that expanded it last (0: none)
   bool incons = false;          ///< eager: waiting in INCONS
 };
+static_assert(sizeof(Extra) == 24, "docs/DESIGN.md quotes 24 bytes");
 
 class Anytime {
  public:
