@@ -49,6 +49,21 @@ nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& pla
   j["stats"]["shortcut"] = plan.shortcut ? shortcutToJson(*plan.shortcut) : nullptr;
   j["stats"]["escalated"] = plan.escalated;
   j["stats"]["backward"] = plan.backward;
+  j["proven_optimal"] = plan.proven_optimal;
+  j["weight"] = plan.weight;
+  // ARA*'s: every iteration's solution (time_ms last: a timing field, as in stats).
+  if (!plan.solutions.empty()) {
+    nlohmann::ordered_json solutions = nlohmann::ordered_json::array();
+    for (const AnytimeSolution& s : plan.solutions) {
+      solutions.push_back({{"weight", s.weight},
+                           {"bound", s.bound},
+                           {"cost", s.cost},
+                           {"expansions", s.expansions},
+                           {"proven_optimal", s.proven_optimal},
+                           {"time_ms", s.time_ms}});
+    }
+    j["solutions"] = solutions;
+  }
   return j;
 }
 
@@ -60,7 +75,8 @@ nlohmann::ordered_json requestToJson(const std::string& scene, const std::string
   nlohmann::ordered_json request = {
       {"scene", scene},
       {"planner", planner},
-      {"weight", options.search.weight},
+      {options.anytime.enabled ? "initial_weight" : "weight",
+       options.anytime.enabled ? options.anytime.initial_weight : options.search.weight},
       {"units", lattice.units()},
       {"checks_per_step", options.problem.checks_per_step},
       {"checker", checker},
@@ -70,6 +86,7 @@ nlohmann::ordered_json requestToJson(const std::string& scene, const std::string
       {"both_ways", options.escalation.both_directions},
       {"shortcut", options.shortcut},
       {"start_units", task.start}};
+  if (options.anytime.enabled) request["weight_step"] = options.anytime.weight_step;
   if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();
   if (const auto* g = std::get_if<ConfigurationGoal>(&task.goal)) {
     request["goal_units"] = g->config;
