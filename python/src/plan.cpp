@@ -25,17 +25,22 @@ struct PyPlan {
   py::array_t<std::int64_t> path_units;
   py::object stats;
   py::object request;
+  py::object solutions;  // list of dicts: ARA*'s every solution, in order ([] otherwise)
+  bool proven_optimal = false;
   std::string message;
   std::string json;
 };
 
 struct PlannerChoice {
   bool lazy = false;
-  double weight = 1.0;
+  double weight = 1.0;  ///< ARA*'s initial weight
   std::string name;
+  bool anytime = false;
+  double weight_step = AnytimeOptions::kDefaultWeightStep;
 };
 
-PlannerChoice choosePlanner(const std::string& name, const py::object& weight) {
+PlannerChoice choosePlanner(const std::string& name, const py::object& weight,
+                            const py::object& initial_weight, const py::object& weight_step) {
   PlannerChoice p{false, 1.0, name};
   auto weightOr = [&](double fallback) {
     return weight.is_none() ? fallback : numberArg("weight", weight, 1.0, 1e9);
@@ -49,9 +54,22 @@ PlannerChoice choosePlanner(const std::string& name, const py::object& weight) {
   } else if (name == "lazy-astar") {
     p.lazy = true;
     p.weight = weightOr(1.0);
+  } else if (name == "arastar" || name == "lazy-arastar") {
+    if (!weight.is_none()) {
+      throw py::value_error("planner '" + name + "' lowers its weight: use initial_weight");
+    }
+    p.lazy = name == "lazy-arastar";
+    p.anytime = true;
+    p.weight = initial_weight.is_none() ? AnytimeOptions::kDefaultInitialWeight
+                                        : numberArg("initial_weight", initial_weight, 1.0, 1e9);
+    p.weight_step = weight_step.is_none() ? AnytimeOptions::kDefaultWeightStep
+                                          : numberArg("weight_step", weight_step, 1e-9, 1e9);
   } else {
     throw py::value_error("planner: unknown planner '" + name +
-                          "' (expected astar, wastar or lazy-astar)");
+                          "' (expected astar, wastar, lazy-astar, arastar or lazy-arastar)");
+  }
+  if (!p.anytime && (!initial_weight.is_none() || !weight_step.is_none())) {
+    throw py::value_error("initial_weight and weight_step apply to planner='arastar' only");
   }
   return p;
 }
@@ -84,13 +102,15 @@ long optionalInteger(const char* name, const py::object& v, long fallback, long 
 
 PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
             const py::object& goal_xy, const py::object& goal_tolerance, const py::object& task,
-            const std::string& planner_name, const py::object& weight, const py::object& units_arg,
-            int checks_per_step, const std::string& checker, const std::string& cost_name,
-            const py::object& smoothness_arg, const std::string& heuristic, long escalate_after,
-            bool one_way, bool shortcut, const py::object& time_limit,
-            const py::object& max_expansions, const py::object& memory_limit) {
+            const std::string& planner_name, const py::object& weight,
+            const py::object& initial_weight, const py::object& weight_step,
+            const py::object& units_arg, int checks_per_step, const std::string& checker,
+            const std::string& cost_name, const py::object& smoothness_arg,
+            const std::string& heuristic, long escalate_after, bool one_way, bool shortcut,
+            const py::object& time_limit, const py::object& max_expansions,
+            const py::object& memory_limit) {
   const mujoco::Scene& scene = self.scene();
-  const PlannerChoice planner = choosePlanner(planner_name, weight);
+  const PlannerChoice planner = choosePlanner(planner_name, weight, initial_weight, weight_step);
   if (!task.is_none() && !py::isinstance<PyTask>(task)) {
     throw py::value_error("task: expected an mpm.Task, got " +
                           std::string(py::str(py::type::of(task).attr("__name__"))));
@@ -176,8 +196,11 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
   options.escalation.after = static_cast<std::uint64_t>(escalate_after);
   options.escalation.both_directions = !one_way;
   options.shortcut = shortcut;
-  options.search.weight = planner.weight;
+  options.search.weight = planner.anytime ? 1.0 : planner.weight;
   options.search.lazy = planner.lazy;
+  options.anytime.enabled = planner.anytime;
+  options.anytime.initial_weight = planner.weight;
+  options.anytime.weight_step = planner.weight_step;
   if (expansions > 0) options.search.max_expansions = static_cast<std::uint64_t>(expansions);
   if (time_limit_s >= 0.0) options.search.deadline = deadlineIn(time_limit_s);
   SignalWatch signals;
@@ -216,6 +239,8 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
   p.path_units = matrix<std::int64_t>(result.path, lattice.dof());
   p.stats = fromJson(j["stats"].dump());
   p.request = fromJson(request.dump());
+  p.solutions = j.contains("solutions") ? fromJson(j["solutions"].dump()) : py::list();
+  p.proven_optimal = result.proven_optimal;
   p.message = result.message;
   p.json = apps::formatJson(j);
   return p;
@@ -231,13 +256,18 @@ status: 'solved', 'no_path', 'timeout', 'expansion_limit', 'memory_limit',
 'invalid_start' or 'invalid_goal'; cost: the path's cost (lattice units; None unless
 solved); path: M x dof float64 radians, start first (0 x dof unless solved); path_units:
 the same as int64 lattice values; stats: the search's statistics (dict, the JSON's
-"stats"); request: what was asked (dict); message: why, for every status but 'solved'.)doc")
+"stats"); request: what was asked (dict); message: why, for every status but 'solved';
+solutions: ARA*'s solutions in order, dicts of weight, cost, expansions, time and whether
+proven optimal (empty for the other planners); proven_optimal: the cost is the lattice
+optimum, proven (A*, Lazy A*, and ARA* that reached weight 1).)doc")
       .def_readonly("status", &PyPlan::status)
       .def_readonly("cost", &PyPlan::cost)
       .def_readonly("path", &PyPlan::path)
       .def_readonly("path_units", &PyPlan::path_units)
       .def_readonly("stats", &PyPlan::stats)
       .def_readonly("request", &PyPlan::request)
+      .def_readonly("solutions", &PyPlan::solutions)
+      .def_readonly("proven_optimal", &PyPlan::proven_optimal)
       .def_readonly("message", &PyPlan::message)
       .def_property_readonly("solved", [](const PyPlan& p) { return p.status == "solved"; })
       .def(
@@ -253,9 +283,10 @@ the same as int64 lattice values; stats: the search's statistics (dict, the JSON
   m.def("plan", &plan, py::arg("scene"), py::arg("start") = py::none(),
         py::arg("goal") = py::none(), py::kw_only(), py::arg("goal_xy") = py::none(),
         py::arg("goal_tolerance") = py::none(), py::arg("task") = py::none(),
-        py::arg("planner") = "astar", py::arg("weight") = py::none(), py::arg("units") = py::none(),
-        py::arg("checks_per_step") = Lattice::kDefaultChecksPerStep, py::arg("checker") = "native",
-        py::arg("cost") = "unit", py::arg("smoothness") = py::none(),
+        py::arg("planner") = "astar", py::arg("weight") = py::none(),
+        py::arg("initial_weight") = py::none(), py::arg("weight_step") = py::none(),
+        py::arg("units") = py::none(), py::arg("checks_per_step") = Lattice::kDefaultChecksPerStep,
+        py::arg("checker") = "native", py::arg("cost") = "unit", py::arg("smoothness") = py::none(),
         py::arg("heuristic") = "prefix",
         py::arg("escalate_after") = static_cast<long>(PrefixEscalation{}.after),
         py::arg("one_way") = false, py::arg("shortcut") = true, py::arg("time_limit") = 60.0,
@@ -265,7 +296,9 @@ the same as int64 lattice values; stats: the search's statistics (dict, the JSON
 start, goal: radians, snapped to the lattice (RuntimeWarning when a joint moves by more
 than 1e-6 rad); or goal_xy=(x, y) metres with goal_tolerance (default 0.05); or
 task=an mpm.Task (its lattice values as they are, units from its set).
-planner: 'astar' (w = 1), 'wastar' (weight default 2), 'lazy-astar'; units: steps per
+planner: 'astar' (w = 1), 'wastar' (weight default 2), 'lazy-astar', 'arastar' or
+'lazy-arastar' (ARA*: initial_weight, default 3, lowered by weight_step, default 0.5, down
+to the proven optimum; every solution in Plan.solutions); units: steps per
 turn (default 256, even); checks_per_step (default 8); checker 'native' or 'mujoco';
 cost 'unit' or 'smooth' (smoothness, default 1); heuristic 'prefix' or 'l1';
 escalate_after (expansions, 0 never); one_way; shortcut (WA* paths); time_limit

@@ -142,3 +142,24 @@ def test_to_json_is_the_cli_json(scene, hard_tasks, options, cli_options):
                           text=True, check=True)
     p = mpm.plan(scene, task.start_radians, task.goal_radians, **options)
     assert without_timings(p.to_json()) == without_timings(done.stdout)
+
+
+def test_arastar_reports_every_solution_down_to_the_optimum(scene, hard_tasks):
+    task = hard_tasks[0]
+    best = mpm.plan(scene, task=task)
+    anytime = mpm.plan(scene, task=task, planner="arastar", initial_weight=3, weight_step=1)
+    assert anytime.status == "solved"
+    assert anytime.proven_optimal
+    assert anytime.cost == best.cost
+    costs = [s["cost"] for s in anytime.solutions]
+    weights = [s["weight"] for s in anytime.solutions]
+    assert len(costs) >= 1
+    assert costs == sorted(costs, reverse=True)
+    assert costs[-1] == best.cost
+    assert weights == sorted(weights, reverse=True) and weights[-1] == 1
+    for s in anytime.solutions:
+        assert s["cost"] <= s["weight"] * best.cost + 1e-9
+    # The same JSON as the tool's, and the same checks on bad arguments.
+    assert anytime.request["initial_weight"] == 3
+    with pytest.raises(ValueError, match="initial_weight and weight_step apply"):
+        mpm.plan(scene, task=task, initial_weight=2)
