@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "bindings.h"
@@ -28,7 +29,9 @@ struct PyPlan {
   py::object solutions;  // list of dicts: ARA*'s every solution, in order ([] otherwise)
   bool proven_optimal = false;
   std::string message;
-  std::string json;
+  /// The tool's JSON object, formatted only when asked for (to_json): formatting a long
+  /// path's text costs a good part of a short plan.
+  std::shared_ptr<const nlohmann::ordered_json> json;
 };
 
 struct PlannerChoice {
@@ -242,7 +245,7 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
   p.solutions = j.contains("solutions") ? fromJson(j["solutions"].dump()) : py::list();
   p.proven_optimal = result.proven_optimal;
   p.message = result.message;
-  p.json = apps::formatJson(j);
+  p.json = std::make_shared<const nlohmann::ordered_json>(std::move(j));
   return p;
 }
 
@@ -271,7 +274,7 @@ optimum, proven (A*, Lazy A*, and ARA* that reached weight 1).)doc")
       .def_readonly("message", &PyPlan::message)
       .def_property_readonly("solved", [](const PyPlan& p) { return p.status == "solved"; })
       .def(
-          "to_json", [](const PyPlan& p) { return p.json; },
+          "to_json", [](const PyPlan& p) { return apps::formatJson(*p.json); },
           "The JSON text `mpm plan --json` prints for the same request (`mpm render --path` "
           "reads it).")
       .def("__repr__", [](const PyPlan& p) {
