@@ -31,6 +31,45 @@ struct Case {
 
 class MatchesBruteForce : public ::testing::TestWithParam<Case> {};
 
+// One random task of a case on a toy world: the arm among six random discs, a free start,
+// a goal (a free configuration, or a point within reach for xy), and the brute force's
+// optimum (nullopt: no path). Made in place: is_goal refers to the arm.
+struct ToyTask {
+  ToyTask(std::mt19937& rng, const Lattice& lattice, const Case& c, const CostModel& cost)
+      : arm(std::vector<double>(c.links, 2.0 / c.links),
+            ToyArm::randomDiscs(rng, 6, 2.2, 0.1, 0.4)),
+        reach{arm.reachFromJoint(), {0.0, 0.0}},
+        w(worldOf(lattice, c.checks, cost)) {
+    task.start = randomFree(rng, lattice, arm);
+    if (c.xy) {
+      // Within reach, so that "no path" is the only failure the brute force can confirm.
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      const double rad = 1.95 * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
+      EndEffectorGoal g{rad * std::cos(phi), rad * std::sin(phi), 0.1};
+      task.goal = g;
+      is_goal = [this, &lattice, g](const LatticeConfig& q) {
+        auto r = lattice.toRadians(q);
+        auto e = arm.endEffector(r.data());
+        return std::hypot(e[0] - g.x, e[1] - g.y) <= g.tolerance;
+      };
+    } else {
+      const LatticeConfig goal = randomFree(rng, lattice, arm);
+      task.goal = ConfigurationGoal{goal};
+      is_goal = [goal](const LatticeConfig& q) { return q == goal; };
+    }
+    optimal = test::bruteForceCost(arm, w, task.start, is_goal);
+  }
+  ToyTask(const ToyTask&) = delete;
+  ToyTask& operator=(const ToyTask&) = delete;
+
+  ToyArm arm;
+  ArmReach reach;
+  LatticeTask task;
+  std::function<bool(const LatticeConfig&)> is_goal;
+  BruteForceWorld w;
+  std::optional<double> optimal;
+};
+
 // A* and Lazy A* find the optimal cost of an independent Dijkstra, WA* stays within w of
 // it, and "no path" comes exactly when Dijkstra finds none.
 TEST_P(MatchesBruteForce, OnRandomToyWorlds) {
@@ -41,30 +80,13 @@ TEST_P(MatchesBruteForce, OnRandomToyWorlds) {
   const Lattice lattice(c.units, test::toyJointRanges(c.links));
   int solved = 0, unsolved = 0;
   for (int trial = 0; trial < c.trials; ++trial) {
-    ToyArm arm(std::vector<double>(c.links, 2.0 / c.links),
-               ToyArm::randomDiscs(rng, 6, 2.2, 0.1, 0.4));
-    const ArmReach reach{arm.reachFromJoint(), {0.0, 0.0}};
-    LatticeTask task;
-    task.start = randomFree(rng, lattice, arm);
-    std::function<bool(const LatticeConfig&)> is_goal;
-    if (c.xy) {
-      // Within reach, so that "no path" is the only failure the brute force can confirm.
-      std::uniform_real_distribution<double> u(0.0, 1.0);
-      const double rad = 1.95 * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
-      EndEffectorGoal g{rad * std::cos(phi), rad * std::sin(phi), 0.1};
-      task.goal = g;
-      is_goal = [&arm, &lattice, g](const LatticeConfig& q) {
-        auto r = lattice.toRadians(q);
-        auto e = arm.endEffector(r.data());
-        return std::hypot(e[0] - g.x, e[1] - g.y) <= g.tolerance;
-      };
-    } else {
-      const LatticeConfig goal = randomFree(rng, lattice, arm);
-      task.goal = ConfigurationGoal{goal};
-      is_goal = [goal](const LatticeConfig& q) { return q == goal; };
-    }
-    const BruteForceWorld w = worldOf(lattice, c.checks, cost);
-    const auto optimal = test::bruteForceCost(arm, w, task.start, is_goal);
+    ToyTask t(rng, lattice, c, cost);
+    ToyArm& arm = t.arm;
+    const ArmReach& reach = t.reach;
+    const LatticeTask& task = t.task;
+    const auto& is_goal = t.is_goal;
+    const BruteForceWorld& w = t.w;
+    const std::optional<double>& optimal = t.optimal;
 
     for (double weight : {1.0, 1.5, 3.0}) {
       for (bool lazy : {false, true}) {
@@ -106,29 +128,13 @@ TEST_P(MatchesBruteForce, AnytimeOnRandomToyWorlds) {
   const CostModel cost = c.smoothness < 0 ? CostModel::unit() : CostModel::smooth(c.smoothness);
   const Lattice lattice(c.units, test::toyJointRanges(c.links));
   for (int trial = 0; trial < c.trials; ++trial) {
-    ToyArm arm(std::vector<double>(c.links, 2.0 / c.links),
-               ToyArm::randomDiscs(rng, 6, 2.2, 0.1, 0.4));
-    const ArmReach reach{arm.reachFromJoint(), {0.0, 0.0}};
-    LatticeTask task;
-    task.start = randomFree(rng, lattice, arm);
-    std::function<bool(const LatticeConfig&)> is_goal;
-    if (c.xy) {
-      std::uniform_real_distribution<double> u(0.0, 1.0);
-      const double rad = 1.95 * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
-      EndEffectorGoal g{rad * std::cos(phi), rad * std::sin(phi), 0.1};
-      task.goal = g;
-      is_goal = [&arm, &lattice, g](const LatticeConfig& q) {
-        auto r = lattice.toRadians(q);
-        auto e = arm.endEffector(r.data());
-        return std::hypot(e[0] - g.x, e[1] - g.y) <= g.tolerance;
-      };
-    } else {
-      const LatticeConfig goal = randomFree(rng, lattice, arm);
-      task.goal = ConfigurationGoal{goal};
-      is_goal = [goal](const LatticeConfig& q) { return q == goal; };
-    }
-    const BruteForceWorld w = worldOf(lattice, c.checks, cost);
-    const auto optimal = test::bruteForceCost(arm, w, task.start, is_goal);
+    ToyTask t(rng, lattice, c, cost);
+    ToyArm& arm = t.arm;
+    const ArmReach& reach = t.reach;
+    const LatticeTask& task = t.task;
+    const auto& is_goal = t.is_goal;
+    const BruteForceWorld& w = t.w;
+    const std::optional<double>& optimal = t.optimal;
 
     for (bool lazy : {false, true}) {
       SCOPED_TRACE("trial " + std::to_string(trial) + (lazy ? " lazy" : " eager"));
