@@ -26,7 +26,11 @@ def percentile(values, p):
     v = sorted(values)
     pos = p * (len(v) - 1)
     i = int(pos)
-    return v[i] if i + 1 >= len(v) else v[i] + (pos - i) * (v[i + 1] - v[i])
+    if i + 1 >= len(v) or pos == i:
+        return v[i]
+    if math.isinf(v[i + 1]):  # a quantile between a finite and an infinite value
+        return math.inf
+    return v[i] + (pos - i) * (v[i + 1] - v[i])
 
 
 def mean(values):
@@ -142,6 +146,192 @@ def plots(planners, data, outdir):
     return written
 
 
+# ---- anytime: best cost over time, from the progress table ----
+
+REACH_FACTORS = (1.05, 1.0)
+# Relative slack when comparing a cost with a multiple of the reference: the sampling
+# planners' costs come back from radians, so an optimum-cost path may sit an ulp above it.
+REACH_TOLERANCE = 1e-9
+
+
+def load_anytime(db):
+    """Every run's best cost as a step function of time, relative to its task's reference.
+
+    A run's steps are its progress samples with a best cost (OMPL logs "inf", no solution
+    yet, as NULL), then, for a solved run, its final cost (runs.lattice_cost) at its final
+    time: a lattice planner that ends in milliseconds, before the first 0.05 s sample, has
+    only that. Costs are in lattice units: the lattice planners (the runs with
+    "expansions") log theirs so; the others log the path-length objective's radians.
+    The reference is the experiment's optimal_cost, else the least cost any run reached on
+    the task. Returns a list of task sets, each a dict with name, planners (in the order
+    of plannerConfigs), runs {planner: [dict(steps=[(time, cost / reference)])]}, tasks,
+    with_optimum (tasks whose reference is their optimum), without_reference (tasks no run
+    solved: left out) and limit (the longest time limit)."""
+    con = sqlite3.connect(db)
+    cur = con.cursor()
+    tables = {row[0] for row in cur.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    if "progress" not in tables or "best_cost" not in columns(cur, "progress"):
+        con.close()
+        return []
+    run_cols, exp_cols = columns(cur, "runs"), columns(cur, "experiments")
+    pick = lambda cols, table, col: "%s.%s" % (table, col) if col in cols else "NULL"
+    rows = cur.execute(
+        "SELECT r.id, p.name, e.id, %s, %s, %s, e.timelimit, r.time, r.solved, %s, %s "
+        "FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
+        "JOIN experiments e ON r.experimentid = e.id ORDER BY p.id, e.id, r.id" % (
+            pick(exp_cols, "e", "tasks_file"), pick(exp_cols, "e", "optimal_cost"),
+            pick(exp_cols, "e", "units"), pick(run_cols, "r", "lattice_cost"),
+            pick(run_cols, "r", "expansions"))).fetchall()
+    samples = {}
+    for runid, time, cost in cur.execute(
+            "SELECT runid, time, best_cost FROM progress WHERE best_cost IS NOT NULL "
+            "ORDER BY runid, time"):
+        samples.setdefault(runid, []).append((time, cost))
+    con.close()
+
+    runs = []
+    for (runid, planner, exp, tasks_file, optimal, units, limit, time, solved, final,
+         expansions) in rows:
+        scale = 1.0 if expansions is not None or not units else units / (2.0 * math.pi)
+        steps = [(t, c * scale) for t, c in samples.get(runid, [])]
+        if solved and final is not None:
+            steps.append((time or 0.0, final))
+        steps.sort()
+        best, monotone = math.inf, []
+        for t, c in steps:
+            if c < best * (1.0 - REACH_TOLERANCE):  # not the same cost back from radians
+                best = c
+                monotone.append((t, c))
+        runs.append(dict(planner=planner, exp=exp, group=tasks_file or "", optimal=optimal,
+                         limit=limit or 0.0, steps=monotone))
+
+    reference = {}
+    for r in runs:
+        if r["optimal"]:
+            reference[r["exp"]] = r["optimal"]
+        elif r["steps"]:
+            reference[r["exp"]] = min(reference.get(r["exp"], math.inf), r["steps"][-1][1])
+    sets = {}
+    for r in runs:
+        g = sets.setdefault(r["group"], dict(name=r["group"], planners=[], runs={}, tasks=set(),
+                                             with_optimum=set(), without_reference=set(),
+                                             limit=0.0))
+        g["tasks"].add(r["exp"])
+        g["limit"] = max(g["limit"], r["limit"])
+        if r["optimal"]:
+            g["with_optimum"].add(r["exp"])
+        if r["exp"] not in reference:
+            g["without_reference"].add(r["exp"])
+            continue
+        if r["planner"] not in g["runs"]:
+            g["planners"].append(r["planner"])
+            g["runs"][r["planner"]] = []
+        ref = reference[r["exp"]]
+        g["runs"][r["planner"]].append(dict(steps=[(t, c / ref) for t, c in r["steps"]]))
+    return list(sets.values())
+
+
+def value_at(steps, t):
+    """A run's best relative cost at time t: its last step at or before t (inf before)."""
+    v = math.inf
+    for when, cost in steps:
+        if when > t:
+            break
+        v = cost
+    return v
+
+
+def time_to_reach(steps, factor):
+    """When a run's best cost first came within factor x the reference (inf: never)."""
+    for when, cost in steps:
+        if cost <= factor * (1.0 + REACH_TOLERANCE):
+            return when
+    return math.inf
+
+
+def reference_note(group):
+    known, tasks = len(group["with_optimum"]), len(group["tasks"])
+    note = "reference: the optimum (%d of %d tasks)" % (known, tasks)
+    if known < tasks:
+        note += ", else the best cost any planner reached"
+    if group["without_reference"]:
+        note += "; left out: %d task(s) that no run solved" % len(group["without_reference"])
+    return note
+
+
+def anytime_table(groups, out):
+    fmt = lambda x: "inf" if math.isinf(x) else "%.4f" % x
+    for g in groups:
+        print("", file=out)
+        print("Time to reach the reference cost, %s%s" % (
+            (os.path.basename(g["name"]) + ", ") if g["name"] else "", reference_note(g)),
+            file=out)
+        head = "%-34s %6s" % ("planner", "runs")
+        for f in REACH_FACTORS:
+            head += " %11s %11s %8s" % ("%.2fx med s" % f, "(reached)", "reached")
+        print(head, file=out)
+        print("-" * len(head), file=out)
+        for name in g["planners"]:
+            runs = g["runs"][name]
+            line = "%-34s %6d" % (name[:34], len(runs))
+            for f in REACH_FACTORS:
+                times = [time_to_reach(r["steps"], f) for r in runs]
+                reached = [t for t in times if not math.isinf(t)]
+                line += " %11s %11s %8s" % (fmt(percentile(times, 0.5)),
+                                            fmt(percentile(reached, 0.5)) if reached else "-",
+                                            "%d/%d" % (len(reached), len(runs)))
+            print(line, file=out)
+    print("(med s: median over all runs, a run that never reached counting as infinite; "
+          "(reached): median over the runs that reached)", file=out)
+
+
+def quartile_curves(runs, limit):
+    """Times (every step of every run, and the limit) and the 25/50/75 % quantiles of the
+    runs' best relative cost there."""
+    times = sorted({t for r in runs for t, _ in r["steps"]} | {limit})
+    curves = ([], [], [])
+    for t in times:
+        values = [value_at(r["steps"], t) for r in runs]
+        for curve, p in zip(curves, (0.25, 0.5, 0.75)):
+            curve.append(percentile(values, p))
+    return times, curves
+
+
+def anytime_plot(groups, outdir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(groups), 1, figsize=(8, 4.8 * len(groups)), squeeze=False)
+    for ax, g in zip(axes[:, 0], groups):
+        curves = {n: quartile_curves(g["runs"][n], g["limit"]) for n in g["planners"]}
+        finite = [v for _, cs in curves.values() for c in cs[:2] for v in c if not math.isinf(v)]
+        top = max(finite + [1.0]) * 1.05 + 0.01
+        nan_inf = lambda c: [float("nan") if math.isinf(v) else v for v in c]
+        for n in g["planners"]:
+            times, (q25, q50, q75) = curves[n]
+            if all(math.isinf(v) for v in q25):
+                continue
+            line, = ax.step(times, nan_inf(q50), where="post", label=n)
+            ax.fill_between(times, nan_inf(q25), [min(v, top) for v in q75], step="post",
+                            alpha=0.2, color=line.get_color(), linewidth=0)
+        ax.set_xscale("log")
+        ax.set_ylim(min([v for v in finite] + [1.0]) - 0.02, top)
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("best cost / reference")
+        ax.set_title("Best cost over time%s: median and quartiles of the runs\n%s" % (
+            (" (" + os.path.basename(g["name"]) + ")") if g["name"] else "",
+            reference_note(g)), fontsize=9)
+        ax.grid(True, alpha=0.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = os.path.join(outdir, "best_cost_vs_time.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("db")
@@ -154,8 +344,15 @@ def main():
     if not planners:
         sys.exit("bench_report.py: '%s' has no runs" % args.db)
     table(planners, data, sys.stdout)
+    groups = load_anytime(args.db)
+    if groups:
+        anytime_table(groups, sys.stdout)
     if not args.no_plots:
-        for path in plots(planners, data, args.out or os.path.dirname(args.db) or "."):
+        outdir = args.out or os.path.dirname(args.db) or "."
+        written = plots(planners, data, outdir)
+        if groups:
+            written.append(anytime_plot(groups, outdir))
+        for path in written:
             print("plot: " + path)
 
 

@@ -5,6 +5,10 @@ set_tests_properties(bench.end_to_end PROPERTIES
   ENVIRONMENT "MPM_EXECUTABLE=$<TARGET_FILE:mpm_cli_main>;MPM_SCENES_DIR=${MPM_SCENES_DIR}"
   TIMEOUT 600)
 
+# mpm report's anytime part (scripts/bench_report.py) on a hand-made database.
+add_test(NAME bench.report_anytime
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_report_test.py)
+
 # The planner registry of `mpm bench`, in C++: every listed planner runs on the joint space.
 add_executable(bench_tests planner_specs_test.cpp)
 target_include_directories(bench_tests PRIVATE
