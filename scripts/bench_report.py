@@ -152,6 +152,7 @@ REACH_FACTORS = (1.05, 1.0)
 # Relative slack when comparing a cost with a multiple of the reference: the sampling
 # planners' costs come back from radians, so an optimum-cost path may sit an ulp above it.
 REACH_TOLERANCE = 1e-9
+FINAL_COST_SLACK = 1e-5
 
 
 def load_anytime(db):
@@ -193,10 +194,14 @@ def load_anytime(db):
     for (runid, planner, exp, tasks_file, optimal, units, limit, time, solved, final,
          expansions) in rows:
         scale = 1.0 if expansions is not None or not units else units / (2.0 * math.pi)
-        steps = [(t, c * scale) for t, c in samples.get(runid, [])]
-        if solved and final is not None:
+        steps = sorted((t, c * scale) for t, c in samples.get(runid, []))
+        # The sampling planners' lattice_cost is OMPL's "solution length", logged to 6
+        # significant digits: within that of a sample before it, it is that sample's cost.
+        earlier = [c for t, c in steps if t <= (time or 0.0)]
+        if solved and final is not None and (
+                not earlier or final < min(earlier) * (1.0 - FINAL_COST_SLACK)):
             steps.append((time or 0.0, final))
-        steps.sort()
+            steps.sort()
         best, monotone = math.inf, []
         for t, c in steps:
             if c < best * (1.0 - REACH_TOLERANCE):  # not the same cost back from radians

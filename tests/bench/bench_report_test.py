@@ -27,8 +27,8 @@ PLANNERS = [(1, "geometric_lattice-arastar"), (2, "geometric_RRTstar"),
             (3, "geometric_lattice-astar")]
 # id, experiment, planner, time, solved, lattice_cost, expansions (the lattice planners')
 RUNS = [
-    (1, 1, 1, 0.2, 1, 100.0, 50),
-    (2, 1, 2, 10.0, 1, 105.0, None),
+    (1, 1, 1, 0.2, 1, 100.0, 50),  # improved after its last sample
+    (2, 1, 2, 10.0, 1, 104.9999, None),  # its last sample, rounded to 6 digits
     (3, 1, 3, 0.003, 1, 100.0, 40),  # done before the first sample: no progress rows
     (4, 2, 1, 0.01, 1, 200.0, 10),
     (5, 2, 2, 10.0, 0, None, None),
@@ -38,7 +38,7 @@ RUNS = [
 # runid, time, best_cost (lattice units for the lattice planners, radians for RRT*; NULL
 # is OMPL's "inf")
 PROGRESS = [
-    (1, 0.05, 120.0), (1, 0.1, 104.0), (1, 0.15, 100.0),
+    (1, 0.05, 120.0), (1, 0.1, 104.0),
     (2, 0.05, None), (2, 0.1, 130.0 * RADIANS), (2, 1.0, 105.0 * RADIANS),
     (2, 5.0, 105.0 * RADIANS),
     (4, 0.05, 200.0),
@@ -91,13 +91,14 @@ class AnytimeReport(unittest.TestCase):
         steps = lambda planner: [r["steps"] for r in g["runs"][planner]]
         # Task 1 against its optimum 100, task 2 against the best reached there, 200; task 3's
         # run is left out. A solved run's final cost counts from its final time, so the run
-        # that ended before the first sample has one step.
+        # that ended before the first sample has one step and ARA*'s last improvement counts.
         self.assertEqual(steps("geometric_lattice-arastar"),
-                         [[(0.05, 1.2), (0.1, 1.04), (0.15, 1.0)], [(0.01, 1.0)]])
+                         [[(0.05, 1.2), (0.1, 1.04), (0.2, 1.0)], [(0.01, 1.0)]])
         self.assertEqual(steps("geometric_lattice-astar"), [[(0.003, 1.0)], [(0.02, 1.05)]])
         rrt = steps("geometric_RRTstar")
         self.assertEqual(rrt[1], [])  # never solved: infinite throughout
-        self.assertEqual([t for t, _ in rrt[0]], [0.1, 1.0])  # radians, in lattice units
+        # Radians back in lattice units; the final cost is the last sample's, to 6 digits.
+        self.assertEqual([t for t, _ in rrt[0]], [0.1, 1.0])
         self.assertAlmostEqual(rrt[0][0][1], 1.3, places=12)
         self.assertAlmostEqual(rrt[0][1][1], 1.05, places=12)
 
@@ -138,7 +139,7 @@ class AnytimeReport(unittest.TestCase):
                           "1.00x", "med", "s", "(reached)", "reached"])
         rows = [line.split() for line in lines[start + 3:start + 6]]
         self.assertEqual(rows, [
-            ["geometric_lattice-arastar", "2", "0.0550", "0.0550", "2/2", "0.0800", "0.0800",
+            ["geometric_lattice-arastar", "2", "0.0550", "0.0550", "2/2", "0.1050", "0.1050",
              "2/2"],
             ["geometric_RRTstar", "2", "inf", "1.0000", "1/2", "inf", "-", "0/2"],
             ["geometric_lattice-astar", "2", "0.0115", "0.0115", "2/2", "inf", "0.0030", "1/2"],
