@@ -307,10 +307,10 @@ def anytime_plot(groups, outdir):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(len(groups), 1, figsize=(8, 4.8 * len(groups)), squeeze=False)
+    fig, axes = plt.subplots(len(groups), 1, figsize=(10, 4.8 * len(groups)), squeeze=False)
     for ax, g in zip(axes[:, 0], groups):
         curves = {n: quartile_curves(g["runs"][n], g["limit"]) for n in g["planners"]}
-        finite = [v for _, cs in curves.values() for c in cs[:2] for v in c if not math.isinf(v)]
+        finite = [v for _, cs in curves.values() for c in cs for v in c if not math.isinf(v)]
         top = max(finite + [1.0]) * 1.05 + 0.01
         nan_inf = lambda c: [float("nan") if math.isinf(v) else v for v in c]
         for n in g["planners"]:
@@ -318,18 +318,24 @@ def anytime_plot(groups, outdir):
             if all(math.isinf(v) for v in q25):
                 continue
             line, = ax.step(times, nan_inf(q50), where="post", label=n)
-            ax.fill_between(times, nan_inf(q25), [min(v, top) for v in q75], step="post",
-                            alpha=0.2, color=line.get_color(), linewidth=0)
+            # The band only where both quartiles are finite: an infinite upper quartile
+            # (a quarter of the runs without a solution yet) would fill the whole height.
+            ax.fill_between(times, nan_inf(q25), nan_inf(q75), step="post", alpha=0.15,
+                            color=line.get_color(), linewidth=0)
+            for q in (q25, q75):
+                ax.step(times, nan_inf(q), where="post", color=line.get_color(), linewidth=0.6,
+                        linestyle=":")
         ax.set_xscale("log")
         ax.set_ylim(min([v for v in finite] + [1.0]) - 0.02, top)
         ax.set_xlabel("time [s]")
         ax.set_ylabel("best cost / reference")
-        ax.set_title("Best cost over time%s: median and quartiles of the runs\n%s" % (
+        ax.set_title("Best cost over time%s: median (solid) and quartiles (dotted) of the "
+                     "runs\n%s" % (
             (" (" + os.path.basename(g["name"]) + ")") if g["name"] else "",
             reference_note(g)), fontsize=9)
         ax.grid(True, alpha=0.3)
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=8)
+            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     path = os.path.join(outdir, "best_cost_vs_time.png")
     fig.savefig(path, dpi=110)
