@@ -326,7 +326,8 @@ def anytime_plot(groups, outdir):
                 ax.step(times, nan_inf(q), where="post", color=line.get_color(), linewidth=0.6,
                         linestyle=":")
         ax.set_xscale("log")
-        ax.set_ylim(min([v for v in finite] + [1.0]) - 0.02, top)
+        bottom = min(finite + [1.0])
+        ax.set_ylim(bottom - 0.03 * (top - bottom), top)  # keeps the 1.0 lines off the frame
         ax.set_xlabel("time [s]")
         ax.set_ylabel("best cost / reference")
         ax.set_title("Best cost over time%s: median (solid) and quartiles (dotted) of the "
