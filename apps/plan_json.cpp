@@ -28,6 +28,28 @@ nlohmann::ordered_json shortcutToJson(const PathShortcutStats& s) {
           {"time_ms", s.time_ms}};
 }
 
+nlohmann::ordered_json planStatsToJson(const LatticePlan& plan) {
+  nlohmann::ordered_json stats = statsToJson(plan.search.stats);
+  stats["shortcut"] = plan.shortcut ? shortcutToJson(*plan.shortcut) : nullptr;
+  stats["escalated"] = plan.escalated;
+  stats["backward"] = plan.backward;
+  return stats;
+}
+
+// time_ms last: a timing field, as in stats.
+nlohmann::ordered_json solutionsToJson(const LatticePlan& plan) {
+  nlohmann::ordered_json solutions = nlohmann::ordered_json::array();
+  for (const AnytimeSolution& s : plan.solutions) {
+    solutions.push_back({{"weight", s.weight},
+                         {"bound", s.bound},
+                         {"cost", s.cost},
+                         {"expansions", s.expansions},
+                         {"proven_optimal", s.proven_optimal},
+                         {"time_ms", s.time_ms}});
+  }
+  return solutions;
+}
+
 nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& plan) {
   nlohmann::ordered_json j;
   j["status"] = toString(plan.search.status);
@@ -45,25 +67,10 @@ nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& pla
   }
   j["path_units"] = units;
   j["path"] = radians;
-  j["stats"] = statsToJson(plan.search.stats);
-  j["stats"]["shortcut"] = plan.shortcut ? shortcutToJson(*plan.shortcut) : nullptr;
-  j["stats"]["escalated"] = plan.escalated;
-  j["stats"]["backward"] = plan.backward;
+  j["stats"] = planStatsToJson(plan);
   j["proven_optimal"] = plan.proven_optimal;
   j["weight"] = plan.weight;
-  // ARA*'s: every iteration's solution (time_ms last: a timing field, as in stats).
-  if (!plan.solutions.empty()) {
-    nlohmann::ordered_json solutions = nlohmann::ordered_json::array();
-    for (const AnytimeSolution& s : plan.solutions) {
-      solutions.push_back({{"weight", s.weight},
-                           {"bound", s.bound},
-                           {"cost", s.cost},
-                           {"expansions", s.expansions},
-                           {"proven_optimal", s.proven_optimal},
-                           {"time_ms", s.time_ms}});
-    }
-    j["solutions"] = solutions;
-  }
+  if (!plan.solutions.empty()) j["solutions"] = solutionsToJson(plan);
   return j;
 }
 

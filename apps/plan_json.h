@@ -13,6 +13,11 @@ namespace mpm::apps {
 
 nlohmann::ordered_json statsToJson(const SearchStats& stats);
 nlohmann::ordered_json shortcutToJson(const PathShortcutStats& stats);
+/// The search's statistics with the shortcut's ("shortcut", null if none), "escalated" and
+/// "backward": the JSON's "stats".
+nlohmann::ordered_json planStatsToJson(const LatticePlan& plan);
+/// ARA*'s solutions in order (weight, bound, cost, expansions, proven_optimal, time_ms).
+nlohmann::ordered_json solutionsToJson(const LatticePlan& plan);
 /// status, cost, path_units, path (radians), stats (the search's, and "shortcut": the
 /// shortcut's or null), and message when not solved.
 nlohmann::ordered_json planToJson(const Lattice& lattice, const LatticePlan& plan);

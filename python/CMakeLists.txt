@@ -35,6 +35,9 @@ set_target_properties(mpm_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_compile_definitions(mpm_python PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}"
   MPM_VERSION="${PROJECT_VERSION}")
+# The static libraries' symbols stay inside the module: calls between them are then bound
+# at link time, not through the PLT as calls to a shared object's exported functions are.
+target_link_options(mpm_python PRIVATE "LINKER:--exclude-libs,ALL")
 target_link_libraries(mpm_python PRIVATE mpm_cli mpm_bench mpm::mujoco mpm::tasks mpm::render mpm_warnings)
 
 # Debian's interpreter looks in lib/python3/dist-packages under /usr and /usr/local.

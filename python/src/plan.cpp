@@ -29,9 +29,14 @@ struct PyPlan {
   py::object solutions;  // list of dicts: ARA*'s every solution, in order ([] otherwise)
   bool proven_optimal = false;
   std::string message;
-  /// The tool's JSON object, formatted only when asked for (to_json): formatting a long
-  /// path's text costs a good part of a short plan.
-  std::shared_ptr<const nlohmann::ordered_json> json;
+  /// What the tool's JSON is made of, turned into its text only when asked for (to_json):
+  /// the path's text costs a good part of a short plan.
+  struct Record {
+    Lattice lattice;
+    LatticePlan plan;
+    nlohmann::ordered_json request;
+  };
+  std::shared_ptr<const Record> record;
 };
 
 struct PlannerChoice {
@@ -224,12 +229,10 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
   }
   signals.raiseIfInterrupted();
 
-  nlohmann::ordered_json j = apps::planToJson(lattice, result);
   nlohmann::ordered_json request =
       apps::requestToJson(scene.source().describe(), planner.name, lattice,
                           pool.choice().describe(), options, lattice_task);
   if (given) request["task_id"] = given->record.id;
-  j["request"] = request;
 
   PyPlan p;
   p.status = toString(result.search.status);
@@ -240,12 +243,14 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
   for (const LatticeConfig& c : result.path) radians.push_back(lattice.toRadians(c));
   p.path = matrix<double>(radians, lattice.dof());
   p.path_units = matrix<std::int64_t>(result.path, lattice.dof());
-  p.stats = fromJson(j["stats"].dump());
+  p.stats = fromJson(apps::planStatsToJson(result).dump());
   p.request = fromJson(request.dump());
-  p.solutions = j.contains("solutions") ? fromJson(j["solutions"].dump()) : py::list();
+  p.solutions =
+      result.solutions.empty() ? py::list() : fromJson(apps::solutionsToJson(result).dump());
   p.proven_optimal = result.proven_optimal;
   p.message = result.message;
-  p.json = std::make_shared<const nlohmann::ordered_json>(std::move(j));
+  p.record = std::make_shared<const PyPlan::Record>(
+      PyPlan::Record{lattice, std::move(result), std::move(request)});
   return p;
 }
 
@@ -274,7 +279,12 @@ optimum, proven (A*, Lazy A*, and ARA* that reached weight 1).)doc")
       .def_readonly("message", &PyPlan::message)
       .def_property_readonly("solved", [](const PyPlan& p) { return p.status == "solved"; })
       .def(
-          "to_json", [](const PyPlan& p) { return apps::formatJson(*p.json); },
+          "to_json",
+          [](const PyPlan& p) {
+            nlohmann::ordered_json j = apps::planToJson(p.record->lattice, p.record->plan);
+            j["request"] = p.record->request;
+            return apps::formatJson(j);
+          },
           "The JSON text `mpm plan --json` prints for the same request (`mpm render --path` "
           "reads it).")
       .def("__repr__", [](const PyPlan& p) {
