@@ -24,8 +24,6 @@
 namespace mpm::apps {
 namespace {
 
-constexpr double kSnapWarning = 1e-6;  // radians
-
 const char kUsage[] =
     "usage: mpm cspace [scene options] [--units U] [--checks-per-step C] [--tasks FILE]\n"
     "                  [--path PLAN.json | --paths DIR] [--joints i,j] [--slice q1,q2,...]\n"
@@ -135,7 +133,7 @@ int runCspace(const std::vector<std::string>& argv) {
     }
     double snap = 0.0;
     through = lattice.nearest(*q, &snap);
-    if (snap > kSnapWarning) {
+    if (snap > cli::kSnapWarning) {
       std::cerr << "mpm cspace: warning: --slice snapped to the lattice by up to " << snap
                 << " rad\n";
     }

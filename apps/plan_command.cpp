@@ -18,9 +18,6 @@
 namespace mpm::apps {
 namespace {
 
-constexpr double kSnapWarning = 1e-6;  // radians
-constexpr double kRangeSlack = 1e-9;   // radians, as the lattice allows
-
 const char kUsage[] =
     "usage: mpm plan [scene options] --start a,b,... (--goal c,d,... | --goal-xy x,y\n"
     "                [--goal-tolerance E]) [--planner astar|wastar|lazy-astar|arastar|\n"
@@ -112,23 +109,20 @@ PlannerChoice choosePlanner(const cli::Arguments& args) {
 LatticeConfig snapped(const Lattice& lattice, const std::vector<double>& q, const char* what) {
   std::vector<JointRange> joints;
   for (std::size_t i = 0; i < lattice.dof(); ++i) joints.push_back(lattice.joint(i));
-  if (const std::string problem = cli::jointValuesProblem(q, joints, kRangeSlack);
+  if (const std::string problem = cli::jointValuesProblem(q, joints, Lattice::kRangeSlack);
       !problem.empty()) {
     throw cli::UsageError(std::string("--") + what + ": " + problem);
   }
-  LatticeConfig c(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    double snap = 0.0;
-    try {
-      c[i] = lattice.nearestIndex(i, q[i], &snap);
-    } catch (const std::invalid_argument& e) {
-      throw cli::UsageError(std::string("--") + what + ": " + e.what());
-    }
-    if (snap > kSnapWarning) {
-      std::cerr << "mpm plan: warning: --" << what << " joint " << i << " snapped from " << q[i]
-                << " to " << lattice.toRadians(i, c[i]) << " rad (lattice step " << lattice.delta()
-                << ")\n";
-    }
+  std::vector<cli::Snap> moved;
+  LatticeConfig c;
+  try {
+    c = cli::snapToLattice(lattice, q, moved);
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(std::string("--") + what + ": " + e.what());
+  }
+  for (const cli::Snap& m : moved) {
+    std::cerr << "mpm plan: warning: --" << what << " joint " << m.joint << " snapped from "
+              << m.from << " to " << m.to << " rad (lattice step " << lattice.delta() << ")\n";
   }
   return c;
 }

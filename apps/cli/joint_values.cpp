@@ -32,4 +32,15 @@ std::string jointValuesProblem(const std::vector<double>& q, const std::vector<J
   return "";
 }
 
+LatticeConfig snapToLattice(const Lattice& lattice, const std::vector<double>& q,
+                            std::vector<Snap>& moved) {
+  LatticeConfig c(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    double snap = 0.0;
+    c[i] = lattice.nearestIndex(i, q[i], &snap);
+    if (snap > kSnapWarning) moved.push_back({i, q[i], lattice.toRadians(i, c[i])});
+  }
+  return c;
+}
+
 }  // namespace mpm::cli

@@ -13,6 +13,20 @@ namespace mpm::cli {
 /// value is a mistake, not an angle.
 constexpr double kMaxAngle = 1e6;
 
+/// A joint value moved farther than this (radians) to reach the lattice gets a warning.
+constexpr double kSnapWarning = 1e-6;
+
+/// A joint that snapping moved by more than kSnapWarning: from where to where (radians).
+struct Snap {
+  std::size_t joint;
+  double from, to;
+};
+
+/// The lattice configuration nearest to `q`, and in `moved` every joint it moved by more
+/// than kSnapWarning. Throws std::invalid_argument as Lattice::nearestIndex does.
+LatticeConfig snapToLattice(const Lattice& lattice, const std::vector<double>& q,
+                            std::vector<Snap>& moved);
+
 /// What is wrong with `q` as a configuration of `joints` ("" if nothing): a value that is not
 /// finite, outside a limited joint's range (with `slack` radians of rounding allowed), or
 /// beyond kMaxAngle. Joints are numbered from 1 and named, as in "joint 2 ('elbow')".

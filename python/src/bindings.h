@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mpm/lattice/lattice.h"
+#include "mpm/lattice/task.h"
 #include "mpm/mujoco/arm_checker_factory.h"
 #include "mpm/mujoco/checker_pool.h"
 #include "mpm/mujoco/scene.h"
@@ -78,6 +79,9 @@ long integerIn(const char* name, long v, long lo, long hi);
 /// The same for a Python object: ValueError "name: expected a number, got str" for what is
 /// not one.
 double numberArg(const char* name, const py::handle& v, double lo, double hi);
+/// goal_xy=(x, y) with goal_tolerance (None: EndEffectorGoal::kDefaultTolerance), checked
+/// as `--goal-xy` and `--goal-tolerance` are; ValueError otherwise.
+EndEffectorGoal goalXyArg(const py::object& goal_xy, const py::object& goal_tolerance);
 long integerArg(const char* name, const py::handle& v, long lo, long hi);
 
 /// An M x dof array of `rows`.

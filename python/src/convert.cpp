@@ -1,6 +1,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <pybind11/stl.h>
+
 #include "bindings.h"
 #include "cli/joint_values.h"
 
@@ -129,6 +131,21 @@ double numberArg(const char* name, const py::handle& v, double lo, double hi) {
     throw py::value_error(std::string(name) + ": expected a number, got " + typeName(v));
   }
   return numberIn(name, x, lo, hi);
+}
+
+EndEffectorGoal goalXyArg(const py::object& goal_xy, const py::object& goal_tolerance) {
+  std::vector<double> xy;
+  try {
+    xy = goal_xy.cast<std::vector<double>>();
+  } catch (const py::cast_error&) {
+  }
+  if (xy.size() != 2 || !std::isfinite(xy[0]) || !std::isfinite(xy[1])) {
+    throw py::value_error("goal_xy: expected two finite numbers x, y");
+  }
+  const double tolerance = goal_tolerance.is_none()
+                               ? EndEffectorGoal::kDefaultTolerance
+                               : numberArg("goal_tolerance", goal_tolerance, 0.0, 1e3);
+  return EndEffectorGoal{xy[0], xy[1], tolerance};
 }
 
 long integerArg(const char* name, const py::handle& v, long lo, long hi) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bindings.h"
+#include "cli/joint_values.h"
 #include "cli/resident_memory.h"
 #include "mpm/lattice/lattice_planner.h"
 #include "plan_json.h"
@@ -15,8 +16,6 @@
 
 namespace mpm::python {
 namespace {
-
-constexpr double kSnapWarning = 1e-6;  // radians, as `mpm plan` warns
 
 /// mpm.Plan: what `mpm plan --json` prints, as Python values.
 struct PyPlan {
@@ -85,21 +84,19 @@ PlannerChoice choosePlanner(const std::string& name, const py::object& weight,
 /// The lattice configuration nearest to `q`, warning (RuntimeWarning) when a joint moved by
 /// more than kSnapWarning, as `mpm plan` does on stderr.
 LatticeConfig snapped(const Lattice& lattice, const std::vector<double>& q, const char* what) {
-  LatticeConfig c(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    double snap = 0.0;
-    try {
-      c[i] = lattice.nearestIndex(i, q[i], &snap);
-    } catch (const std::invalid_argument& e) {
-      throw py::value_error(std::string(what) + ": " + e.what());
-    }
-    if (snap > kSnapWarning) {
-      std::ostringstream msg;
-      msg << what << " joint " << i << " snapped from " << q[i] << " to "
-          << lattice.toRadians(i, c[i]) << " rad (lattice step " << lattice.delta() << ")";
-      py::module_::import("warnings")
-          .attr("warn")(msg.str(), py::module_::import("builtins").attr("RuntimeWarning"), 1);
-    }
+  std::vector<cli::Snap> moved;
+  LatticeConfig c;
+  try {
+    c = cli::snapToLattice(lattice, q, moved);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string(what) + ": " + e.what());
+  }
+  for (const cli::Snap& m : moved) {
+    std::ostringstream msg;
+    msg << what << " joint " << m.joint << " snapped from " << m.from << " to " << m.to
+        << " rad (lattice step " << lattice.delta() << ")";
+    py::module_::import("warnings")
+        .attr("warn")(msg.str(), py::module_::import("builtins").attr("RuntimeWarning"), 1);
   }
   return c;
 }
@@ -182,18 +179,7 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
       lattice_task.goal =
           ConfigurationGoal{snapped(lattice, configuration(goal, joints, "goal"), "goal")};
     } else {
-      std::vector<double> xy;
-      try {
-        xy = py::cast<std::vector<double>>(goal_xy);
-      } catch (const py::cast_error&) {
-      }
-      if (xy.size() != 2 || !std::isfinite(xy[0]) || !std::isfinite(xy[1])) {
-        throw py::value_error("goal_xy: expected two finite numbers x, y");
-      }
-      const double tolerance = goal_tolerance.is_none()
-                                   ? EndEffectorGoal::kDefaultTolerance
-                                   : numberArg("goal_tolerance", goal_tolerance, 0.0, 1e3);
-      lattice_task.goal = EndEffectorGoal{xy[0], xy[1], tolerance};
+      lattice_task.goal = goalXyArg(goal_xy, goal_tolerance);
     }
   }
 

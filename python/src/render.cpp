@@ -60,18 +60,8 @@ Request requestOf(PyScene& self, const py::object& what, const py::object& goal_
     if (r.path.empty()) throw py::value_error("q: no configuration to draw");
   }
   if (!goal_xy.is_none()) {
-    std::vector<double> xy;
-    try {
-      xy = goal_xy.cast<std::vector<double>>();
-    } catch (const py::cast_error&) {
-    }
-    if (xy.size() != 2 || !std::isfinite(xy[0]) || !std::isfinite(xy[1])) {
-      throw py::value_error("goal_xy: expected two finite numbers x, y");
-    }
-    const double tolerance = goal_tolerance.is_none()
-                                 ? EndEffectorGoal::kDefaultTolerance
-                                 : numberArg("goal_tolerance", goal_tolerance, 0.0, 1e3);
-    r.goal = render::GoalMarker{{xy[0], xy[1]}, tolerance};
+    const EndEffectorGoal g = goalXyArg(goal_xy, goal_tolerance);
+    r.goal = render::GoalMarker{{g.x, g.y}, g.tolerance};
   }
   return r;
 }

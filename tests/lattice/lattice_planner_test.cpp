@@ -81,12 +81,7 @@ TEST_P(MatchesBruteForce, OnRandomToyWorlds) {
   int solved = 0, unsolved = 0;
   for (int trial = 0; trial < c.trials; ++trial) {
     ToyTask t(rng, lattice, c, cost);
-    ToyArm& arm = t.arm;
-    const ArmReach& reach = t.reach;
-    const LatticeTask& task = t.task;
-    const auto& is_goal = t.is_goal;
-    const BruteForceWorld& w = t.w;
-    const std::optional<double>& optimal = t.optimal;
+    auto& [arm, reach, task, is_goal, w, optimal] = t;
 
     for (double weight : {1.0, 1.5, 3.0}) {
       for (bool lazy : {false, true}) {
@@ -129,12 +124,7 @@ TEST_P(MatchesBruteForce, AnytimeOnRandomToyWorlds) {
   const Lattice lattice(c.units, test::toyJointRanges(c.links));
   for (int trial = 0; trial < c.trials; ++trial) {
     ToyTask t(rng, lattice, c, cost);
-    ToyArm& arm = t.arm;
-    const ArmReach& reach = t.reach;
-    const LatticeTask& task = t.task;
-    const auto& is_goal = t.is_goal;
-    const BruteForceWorld& w = t.w;
-    const std::optional<double>& optimal = t.optimal;
+    auto& [arm, reach, task, is_goal, w, optimal] = t;
 
     for (bool lazy : {false, true}) {
       SCOPED_TRACE("trial " + std::to_string(trial) + (lazy ? " lazy" : " eager"));
