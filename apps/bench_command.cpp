@@ -45,7 +45,7 @@ const char kUsage[] =
     "usage: mpm bench [scene options] --tasks FILE --planners LIST --time-limit S [--runs R]\n"
     "                 [--memory-limit MB] [--shard i/N] [--checks-per-step C] [--seed S]\n"
     "                 [--first N] [--checker native|mujoco] [--motion-check certified|sampled]\n"
-    "                 [--no-report] --out DIR\n"
+    "                 [--progress-period S] [--no-report] --out DIR\n"
     "Runs every planner of LIST on every task of FILE (a task set, or one of the paper's\n"
     ".scen files) with ompl::tools::Benchmark, one OMPL experiment and one log per task, then\n"
     "merges the logs into DIR/results.db with ompl_benchmark_statistics and prints a summary.\n\n"
@@ -63,6 +63,8 @@ const char kUsage[] =
     "                      free, the same answers) or sampled (every state checked)\n"
     "  --seed S            OMPL's random seed (default 1)\n"
     "  --first N           only the first N tasks of the set\n"
+    "  --progress-period S seconds between the samples of every planner's progress\n"
+    "                      properties (best cost over time; default 0.05, OMPL's)\n"
     "  --no-report         write the logs only (for shards: merge and report afterwards)\n"
     "The scene defaults to the one the task set was made for.\n"
     "scene options:\n";
@@ -120,9 +122,10 @@ void saveLog(const ompl::tools::Benchmark& benchmark, const fs::path& path) {
 }
 
 int runBench(const std::vector<std::string>& argv) {
-  std::set<std::string> valued = {"tasks",        "planners", "time-limit", "runs",
-                                  "memory-limit", "shard",    "out",        "checks-per-step",
-                                  "seed",         "first",    "checker",    "motion-check"};
+  std::set<std::string> valued = {"tasks",          "planners", "time-limit", "runs",
+                                  "memory-limit",   "shard",    "out",        "checks-per-step",
+                                  "seed",           "first",    "checker",    "motion-check",
+                                  "progress-period"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {"no-report"});
   for (const char* required : {"tasks", "planners", "time-limit", "out"}) {
@@ -134,6 +137,9 @@ int runBench(const std::vector<std::string>& argv) {
   }
   const int runs = static_cast<int>(args.integer("runs", 1, 1, 1000000));
   const double memory_mb = args.number("memory-limit", 8192.0, 1.0, 1e9);
+  // Benchmark's sampling thread wakes this often; below a millisecond it would compete
+  // with the planner for a core.
+  const double progress_period = args.number("progress-period", 0.05, 0.001, 1e7);
   bridge::SpaceOptions space;
   space.checks_per_step =
       static_cast<int>(args.integer("checks-per-step", Lattice::kDefaultChecksPerStep, 1, 1024));
@@ -275,7 +281,8 @@ int runBench(const std::vector<std::string>& argv) {
       if (*last_graph_states >= 100000) malloc_trim(0);
 #endif
     });
-    ompl::tools::Benchmark::Request request(time_limit, memory_mb, runs, 0.05, false, false, true);
+    ompl::tools::Benchmark::Request request(time_limit, memory_mb, runs, progress_period, false,
+                                            false, true);
     benchmark.benchmark(request);
     const fs::path log = out / ("task_" + std::to_string(task.id) + ".log");
     saveLog(benchmark, log);

@@ -160,7 +160,7 @@ def load_anytime(db):
 
     A run's steps are its progress samples with a best cost (OMPL logs "inf", no solution
     yet, as NULL), then, for a solved run, its final cost (runs.lattice_cost) at its final
-    time: a lattice planner that ends in milliseconds, before the first 0.05 s sample, has
+    time: a lattice planner that ends in milliseconds, before the first progress sample, has
     only that. Costs are in lattice units: the lattice planners (the runs with
     "expansions") log theirs so; the others log the path-length objective's radians.
     The reference is the experiment's optimal_cost, else the least cost any run reached on

@@ -116,6 +116,26 @@ class Bench(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("--checker: unknown collision checker 'fcl'", r.stderr)
 
+    def test_progress_is_sampled_at_the_period_asked(self):
+        # Best cost over time at a finer grid than OMPL's 0.05 s, the same for every planner.
+        times = {}
+        for period in ("0.05", "0.01"):
+            out = os.path.join(self.tmp.name, "progress_" + period)
+            r = mpm("bench", "--tasks", self.tasks, "--first", "1", "--planners", "rrtstar",
+                    "--time-limit", "0.5", "--progress-period", period, "--out", out,
+                    "--no-report")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            r = mpm("report", out, "--no-pdf")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            con = sqlite3.connect(os.path.join(out, "results.db"))
+            times[period] = [t for (t,) in con.execute(
+                "SELECT time FROM progress ORDER BY time")]
+            con.close()
+            gaps = [b - a for a, b in zip(times[period], times[period][1:])]
+            self.assertTrue(gaps, period)
+            self.assertGreaterEqual(min(gaps), 0.9 * float(period), period)
+        self.assertGreater(len(times["0.01"]), len(times["0.05"]))
+
     def test_bad_input(self):
         out = os.path.join(self.tmp.name, "bad")
         other = os.path.join(self.tmp.name, "other.json")
@@ -135,6 +155,8 @@ class Bench(unittest.TestCase):
              "the tasks are for an arm of 3 joints"),
             (["--tasks", "/nonexistent.json"], "cannot be read"),
             (["--shard", "2/2"], "--shard"),
+            (["--progress-period", "0"], "--progress-period"),
+            (["--progress-period", "nan"], "--progress-period"),
         ]
         for extra, message in cases:
             args = {"--tasks": self.tasks, "--planners": "lattice-astar", "--time-limit": "5",

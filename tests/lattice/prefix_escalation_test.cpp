@@ -196,6 +196,64 @@ TEST(PrefixEscalation, BothWaysOnlyWhereTheProblemIsReversible) {
   EXPECT_GT(escalated, 3);
 }
 
+// ARA* under the escalation: a task its iterations end within the first run's expansions
+// is ARA*'s alone; a harder one goes on as A*'s second run, which is then the very search A*
+// makes after its own first run (same expansions in all), and its optimum, proven, is the
+// last solution. Every solution before it lies within its weight of the optimum, none
+// dearer than the one before.
+TEST(PrefixEscalation, AnytimeHandsAHardTaskToTheSecondRunOfAStar) {
+  int escalated = 0, alone = 0;
+  forRandomTasks(5, 20, [&](World& world, const LatticeTask& task, int trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    LatticePlannerOptions options = twoThenThree();
+    options.anytime.enabled = true;
+    options.anytime.initial_weight = 4.0;
+    options.anytime.weight_step = 1.0;
+    std::vector<AnytimeSolution> seen;
+    LatticePlanHooks hooks;
+    hooks.on_solution = [&](const AnytimeSolution& s, const std::vector<LatticeConfig>& path) {
+      seen.push_back(s);
+      EXPECT_EQ(path.front(), task.start);
+      EXPECT_EQ(path.back(), std::get<ConfigurationGoal>(task.goal).config);
+    };
+    const LatticePlan plan =
+        planOnLattice(world.lattice, world.arm, world.reach, task, options, hooks);
+    const LatticePlan astar =
+        planOnLattice(world.lattice, world.arm, world.reach, task, twoThenThree());
+    if (astar.search.status != SearchStatus::kSolved) {
+      EXPECT_EQ(plan.search.status, astar.search.status);
+      EXPECT_TRUE(seen.empty());
+      return;
+    }
+    ASSERT_EQ(plan.search.status, SearchStatus::kSolved);
+    EXPECT_TRUE(plan.proven_optimal);
+    EXPECT_DOUBLE_EQ(plan.search.cost, astar.search.cost);
+    ASSERT_EQ(seen.size(), plan.solutions.size());
+    ASSERT_FALSE(seen.empty());
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      EXPECT_LE(seen[i].cost, seen[i].weight * astar.search.cost + 1e-9);
+      if (i > 0) {
+        EXPECT_LE(seen[i].cost, seen[i - 1].cost);
+      }
+      EXPECT_EQ(seen[i].proven_optimal, i + 1 == seen.size());
+    }
+    if (!plan.escalated) {
+      ++alone;
+      return;
+    }
+    ++escalated;
+    EXPECT_TRUE(astar.escalated);
+    EXPECT_EQ(plan.search.stats.expansions, astar.search.stats.expansions);
+    EXPECT_EQ(plan.backward, astar.backward);
+    EXPECT_EQ(plan.weight, 1.0) << "the second run is A*";
+    if (seen.size() == 1 || seen[seen.size() - 2].cost > astar.search.cost) {
+      EXPECT_EQ(plan.path, astar.path);
+    }
+  });
+  EXPECT_GT(escalated, 3) << "no task was hard enough to go on as A*: a useless test";
+  EXPECT_GT(alone, 0);
+}
+
 TEST(PrefixEscalation, BothWaysRejectsAZeroTurn) {
   // Checked before the first run, whatever the task.
   std::mt19937 rng(5);

@@ -1,6 +1,7 @@
 #include "mpm/lattice/lattice_planner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -120,6 +121,110 @@ SearchResult searchBothWays(const SearchDirection& forward, const SearchDirectio
   }
 }
 
+/// Whether searchWithEscalation would start over with a wider prefix heuristic (and so
+/// runs its first search to `escalation.after` expansions only).
+bool canWiden(LatticeProblem& problem, const SearchOptions& options,
+              const PrefixEscalation& escalation) {
+  const std::size_t joints = problem.prefixDistance() ? problem.prefixDistance()->joints() : 0;
+  return escalation.after > 0 && escalation.after < options.max_expansions &&
+         problem.prefixDistance() &&
+         PrefixDistance::jointsFor(problem.lattice(), escalation.cells) > joints;
+}
+
+bool searchesBothWays(LatticeProblem& problem, const PrefixEscalation& escalation,
+                      const BackwardFactory& backward) {
+  const bool both = escalation.both_directions && backward && problem.isReversible();
+  if (both && (escalation.turn == 0 || escalation.fair_share == 0)) {
+    throw std::invalid_argument("PrefixEscalation: turn and fair_share must be >= 1, got " +
+                                std::to_string(escalation.turn) + " and " +
+                                std::to_string(escalation.fair_share));
+  }
+  return both;
+}
+
+/// The run after the restart: the forward problem's prefix heuristic widened already,
+/// `budget` expansions left, from both ends if `backward` is given.
+SearchResult searchWidened(const SearchDirection& forward, const SearchOptions& options,
+                           const PrefixEscalation& escalation, std::uint64_t budget,
+                           const std::function<bool()>& stop, const BackwardFactory& backward,
+                           EscalationOutcome* outcome) {
+  if (backward) {
+    const SearchDirection back = backward();
+    const HeuristicStop backward_stop(back.problem, stop);
+    back.problem.widenPrefixHeuristic(escalation.cells);
+    // Its distance to the start covers the cells the distance to the goal has checked.
+    forward.problem.sharePrefixChecks(back.problem);
+    return searchBothWays(forward, back, options, escalation, budget, outcome);
+  }
+  SearchOptions second = options;
+  second.max_expansions = budget;
+  return bestFirstSearch(forward.searched, forward.start, second);
+}
+
+/// ARA* under the escalation: the iterations run with the problem's prefix heuristic for
+/// `escalation.after` expansions, as A*'s first run does. A task they have not ended by then
+/// is hard; the rest of the budget goes to A*'s second run (the wider prefix heuristic, both
+/// ways), which answers it with the optimum, proven, where ARA* started over at a weight
+/// would have to prove it again from scratch: so ARA* proves the optimum wherever A* does,
+/// and has a path, the best so far, wherever its first iteration ended.
+AnytimeResult anytimeWithEscalation(const SearchDirection& forward, const AnytimeOptions& anytime,
+                                    const PrefixEscalation& escalation,
+                                    const AnytimeCallback& on_solution,
+                                    const std::function<void()>& on_restart,
+                                    const BackwardFactory& backward, EscalationOutcome* outcome) {
+  const auto begin = std::chrono::steady_clock::now();
+  LatticeProblem& problem = forward.problem;
+  // As searchWithEscalation: the limits reach the heuristic's own searches too.
+  const std::function<bool()> stop = stopOrDeadline(anytime.search, 1);
+  const HeuristicStop forward_stop(problem, stop);
+  const bool widen = canWiden(problem, anytime.search, escalation);
+  const bool both = widen && searchesBothWays(problem, escalation, backward);
+  AnytimeOptions first = anytime;
+  if (widen) first.search.max_expansions = escalation.after;
+  AnytimeResult result = anytimeSearch(forward.searched, forward.start, first, on_solution);
+  if (!widen || result.ended != SearchStatus::kExpansionLimit) return result;
+  if (stop()) {
+    result.ended = SearchStatus::kTimeout;
+    if (result.solutions.empty()) result.search.status = SearchStatus::kTimeout;
+    return result;
+  }
+  if (!problem.widenPrefixHeuristic(escalation.cells)) return result;
+  if (outcome) outcome->escalated = true;
+  if (on_restart) on_restart();
+  SearchOptions proof = anytime.search;
+  proof.weight = 1.0;
+  const std::uint64_t budget = anytime.search.max_expansions - result.search.stats.expansions;
+  const SearchResult second = searchWidened(forward, proof, escalation, budget, stop,
+                                            both ? backward : BackwardFactory{}, outcome);
+  const std::uint64_t memory =
+      std::max(result.search.stats.memory_bytes, second.stats.memory_bytes);
+  addRun(result.search.stats, second.stats);
+  result.search.stats.memory_bytes = memory;
+  result.weight = 1.0;
+  result.ended = second.status;
+  if (second.status == SearchStatus::kSolved) {
+    AnytimeSolution solution;
+    solution.path = second.path;
+    solution.cost = second.cost;
+    // The optimum, which the last path may equal but for rounding: keep the one reported.
+    if (!result.solutions.empty() && result.solutions.back().cost <= second.cost) {
+      solution.path = result.solutions.back().path;
+      solution.cost = result.solutions.back().cost;
+    }
+    solution.proven_optimal = true;
+    solution.expansions = result.search.stats.expansions;
+    solution.time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+    result.solutions.push_back(solution);
+    if (on_solution) on_solution(result.solutions.back());
+    result.proven_optimal = true;
+    result.search.path = solution.path;
+    result.search.cost = solution.cost;
+  }
+  result.search.status = result.solutions.empty() ? second.status : SearchStatus::kSolved;
+  return result;
+}
+
 }  // namespace
 
 SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOptions& options,
@@ -134,17 +239,10 @@ SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOp
   // is read at every poll.
   const std::function<bool()> stop = stopOrDeadline(options, 1);
   const HeuristicStop forward_stop(problem, stop);
-  const std::size_t joints = problem.prefixDistance() ? problem.prefixDistance()->joints() : 0;
-  const bool can_widen = escalation.after > 0 && escalation.after < options.max_expansions &&
-                         problem.prefixDistance() &&
-                         PrefixDistance::jointsFor(problem.lattice(), escalation.cells) > joints;
-  if (!can_widen) return bestFirstSearch(forward.searched, forward.start, options);
-  const bool both = escalation.both_directions && backward && problem.isReversible();
-  if (both && (escalation.turn == 0 || escalation.fair_share == 0)) {
-    throw std::invalid_argument("PrefixEscalation: turn and fair_share must be >= 1, got " +
-                                std::to_string(escalation.turn) + " and " +
-                                std::to_string(escalation.fair_share));
+  if (!canWiden(problem, options, escalation)) {
+    return bestFirstSearch(forward.searched, forward.start, options);
   }
+  const bool both = searchesBothWays(problem, escalation, backward);
 
   SearchOptions first = options;
   first.max_expansions = escalation.after;
@@ -162,18 +260,8 @@ SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOp
   if (on_restart) on_restart();
   const std::uint64_t budget = options.max_expansions - result.stats.expansions;
   const SearchStats before = result.stats;
-  if (both) {
-    const SearchDirection back = backward();
-    const HeuristicStop backward_stop(back.problem, stop);
-    back.problem.widenPrefixHeuristic(escalation.cells);
-    // Its distance to the start covers the cells the distance to the goal has checked.
-    problem.sharePrefixChecks(back.problem);
-    result = searchBothWays(forward, back, options, escalation, budget, outcome);
-  } else {
-    SearchOptions second = options;
-    second.max_expansions = budget;
-    result = bestFirstSearch(forward.searched, forward.start, second);
-  }
+  result = searchWidened(forward, options, escalation, budget, stop,
+                         both ? backward : BackwardFactory{}, outcome);
   addRun(result.stats, before);
   return result;
 }
@@ -281,8 +369,6 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     anytime.initial_weight = options.anytime.initial_weight;
     anytime.weight_step = options.anytime.weight_step;
     anytime.search = options.search;
-    // As searchWithEscalation: the limits reach the heuristic's own searches too.
-    const HeuristicStop heuristic_stop(problem, stopOrDeadline(options.search, 1));
     AnytimeCallback on_solution;
     if (hooks.on_solution) {
       on_solution = [&](const AnytimeSolution& solution) {
@@ -291,7 +377,9 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
         hooks.on_solution(solution, path);
       };
     }
-    AnytimeResult result = anytimeSearch(*searched, plan.start_key, anytime, on_solution);
+    AnytimeResult result =
+        anytimeWithEscalation({problem, *searched, plan.start_key}, anytime, escalation,
+                              on_solution, on_restart, backward, &outcome);
     plan.search = std::move(result.search);
     plan.solutions = std::move(result.solutions);
     plan.proven_optimal = result.proven_optimal;

@@ -82,6 +82,7 @@ class Anytime {
     weight_ = options_.initial_weight;
     const SearchStatus status = search(result);
     result.weight = weight_;
+    result.ended = status;
     result.search.status = status;
     if (!result.solutions.empty()) {
       const AnytimeSolution& best = result.solutions.back();

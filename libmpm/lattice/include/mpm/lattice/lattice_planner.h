@@ -57,13 +57,14 @@ struct PrefixEscalation {
 
 /// ARA* (mpm/search/anytime_search.h) in place of one search: a first path at
 /// `initial_weight`, then better ones at weights `weight_step` lower, down to the optimum at
-/// 1, each reported as found (LatticePlanHooks::on_solution). No PrefixEscalation: ARA*'s
-/// iterations share one open list and one state table, which a restart with another
-/// heuristic would throw away, and a search from the goal would need its own ARA*; the
-/// problem's prefix heuristic (LatticeProblemOptions::prefix_cells) serves every iteration.
-/// No shortcut either: the iterations improve the path themselves, and a shortcut of one
-/// iteration's path could come out cheaper than the next iteration's, so that the reported
-/// costs would no longer fall monotonically.
+/// 1, each reported as found (LatticePlanHooks::on_solution). Under PrefixEscalation the
+/// iterations get the first run's `after` expansions; a task they have not ended by then
+/// goes on as A*'s second run (wider prefix heuristic, both ways), whose optimum is the last
+/// solution: ARA*'s iterations share one open list and one state table, which a restart with
+/// another heuristic would throw away, so a restarted ARA* would pay its weighted iterations
+/// again before the proof that A* gives at once. No shortcut: the iterations improve the path
+/// themselves, and a shortcut of one iteration's path could come out cheaper than the next
+/// iteration's, so that the reported costs would no longer fall monotonically.
 struct LatticeAnytime {
   bool enabled = false;
   double initial_weight = AnytimeOptions::kDefaultInitialWeight;
@@ -74,7 +75,7 @@ struct LatticePlannerOptions {
   LatticeProblemOptions problem;
   /// The search's weight (ignored by ARA*), lazy evaluation and limits.
   SearchOptions search;
-  PrefixEscalation escalation;  ///< not with ARA*
+  PrefixEscalation escalation;
   LatticeAnytime anytime;
   /// Shortcut the path of a Weighted A* search (search.weight > 1), which detours where the
   /// weighted heuristic drew the search on (path_shortcut.h). At w = 1 (A*, Lazy A*) the

@@ -75,6 +75,10 @@ struct AnytimeResult {
   bool proven_optimal = false;
   /// The weight of the iteration that was running or ended last.
   double weight = 1.0;
+  /// How the iterations ended, whether or not one had a solution: kSolved when the last
+  /// proved its path optimal, kNoPath when no path exists, else the limit that stopped them
+  /// (a caller that goes on with another search needs to know which).
+  SearchStatus ended = SearchStatus::kTimeout;
 };
 
 using AnytimeCallback = std::function<void(const AnytimeSolution&)>;
