@@ -197,8 +197,8 @@ TEST(PrefixEscalation, BothWaysOnlyWhereTheProblemIsReversible) {
 }
 
 // ARA* under the escalation: a task its iterations end within the first run's expansions
-// is ARA*'s alone; a harder one goes on as A*'s second run, which is then the very search A*
-// makes after its own first run (same expansions in all), and its optimum, proven, is the
+// is ARA*'s alone; a harder one goes on, once it has a path, as A*'s second run, which is
+// then the very search A* makes after its own first run, and its optimum, proven, is the
 // last solution. Every solution before it lies within its weight of the optimum, none
 // dearer than the one before.
 TEST(PrefixEscalation, AnytimeHandsAHardTaskToTheSecondRunOfAStar) {
@@ -243,7 +243,10 @@ TEST(PrefixEscalation, AnytimeHandsAHardTaskToTheSecondRunOfAStar) {
     }
     ++escalated;
     EXPECT_TRUE(astar.escalated);
-    EXPECT_EQ(plan.search.stats.expansions, astar.search.stats.expansions);
+    // ARA*'s iterations made kAfter expansions, or more if the first took more; A*'s first
+    // run made kAfter.
+    const std::uint64_t first = std::max(kAfter, seen.front().expansions);
+    EXPECT_EQ(plan.search.stats.expansions, first + astar.search.stats.expansions - kAfter);
     EXPECT_EQ(plan.backward, astar.backward);
     EXPECT_EQ(plan.weight, 1.0) << "the second run is A*";
     if (seen.size() == 1 || seen[seen.size() - 2].cost > astar.search.cost) {

@@ -162,11 +162,11 @@ SearchResult searchWidened(const SearchDirection& forward, const SearchOptions& 
 }
 
 /// ARA* under the escalation: the iterations run with the problem's prefix heuristic for
-/// `escalation.after` expansions, as A*'s first run does. A task they have not ended by then
-/// is hard; the rest of the budget goes to A*'s second run (the wider prefix heuristic, both
+/// `escalation.after` expansions, as A*'s first run does, or until the first iteration ends
+/// if that takes longer: a path to keep comes first. A task they have not ended by then is
+/// hard; the rest of the budget goes to A*'s second run (the wider prefix heuristic, both
 /// ways), which answers it with the optimum, proven, where ARA* started over at a weight
-/// would have to prove it again from scratch: so ARA* proves the optimum wherever A* does,
-/// and has a path, the best so far, wherever its first iteration ended.
+/// would have to prove it again from scratch.
 AnytimeResult anytimeWithEscalation(const SearchDirection& forward, const AnytimeOptions& anytime,
                                     const PrefixEscalation& escalation,
                                     const AnytimeCallback& on_solution,
@@ -180,9 +180,12 @@ AnytimeResult anytimeWithEscalation(const SearchDirection& forward, const Anytim
   const bool widen = canWiden(problem, anytime.search, escalation);
   const bool both = widen && searchesBothWays(problem, escalation, backward);
   AnytimeOptions first = anytime;
-  if (widen) first.search.max_expansions = escalation.after;
+  if (widen) first.solved_expansion_limit = escalation.after;
   AnytimeResult result = anytimeSearch(forward.searched, forward.start, first, on_solution);
-  if (!widen || result.ended != SearchStatus::kExpansionLimit) return result;
+  if (!widen || result.ended != SearchStatus::kExpansionLimit ||
+      result.search.stats.expansions >= anytime.search.max_expansions) {
+    return result;
+  }
   if (stop()) {
     result.ended = SearchStatus::kTimeout;
     if (result.solutions.empty()) result.search.status = SearchStatus::kTimeout;
