@@ -148,7 +148,8 @@ def plots(planners, data, outdir):
 
 # ---- anytime: best cost over time, from the progress table ----
 
-REACH_FACTORS = (1.05, 1.0)
+# Times to the first solution (any cost: inf x the reference), then to 1.05x and 1.0x it.
+REACH_FACTORS = (math.inf, 1.05, 1.0)
 # Relative slack when comparing a cost with a multiple of the reference: the sampling
 # planners' costs come back from radians, so an optimum-cost path may sit an ulp above it.
 REACH_TOLERANCE = 1e-9
@@ -273,7 +274,8 @@ def anytime_table(groups, out):
             file=out)
         head = "%-34s %6s" % ("planner", "runs")
         for f in REACH_FACTORS:
-            head += " %11s %11s %8s" % ("%.2fx med s" % f, "(reached)", "reached")
+            label = "first med s" if math.isinf(f) else "%.2fx med s" % f
+            head += " %11s %11s %8s" % (label, "(reached)", "reached")
         print(head, file=out)
         print("-" * len(head), file=out)
         for name in g["planners"]:

@@ -135,14 +135,17 @@ class AnytimeReport(unittest.TestCase):
                             "(1 of 3 tasks), else the best cost any planner reached; left out: "
                             "1 task(s) that no run solved")
         self.assertEqual(lines[start + 1].split(),
-                         ["planner", "runs", "1.05x", "med", "s", "(reached)", "reached",
+                         ["planner", "runs", "first", "med", "s", "(reached)", "reached",
+                          "1.05x", "med", "s", "(reached)", "reached",
                           "1.00x", "med", "s", "(reached)", "reached"])
         rows = [line.split() for line in lines[start + 3:start + 6]]
         self.assertEqual(rows, [
-            ["geometric_lattice-arastar", "2", "0.0550", "0.0550", "2/2", "0.1050", "0.1050",
-             "2/2"],
-            ["geometric_RRTstar", "2", "inf", "1.0000", "1/2", "inf", "-", "0/2"],
-            ["geometric_lattice-astar", "2", "0.0115", "0.0115", "2/2", "inf", "0.0030", "1/2"],
+            ["geometric_lattice-arastar", "2", "0.0300", "0.0300", "2/2", "0.0550", "0.0550",
+             "2/2", "0.1050", "0.1050", "2/2"],
+            ["geometric_RRTstar", "2", "inf", "0.1000", "1/2", "inf", "1.0000", "1/2", "inf", "-",
+             "0/2"],
+            ["geometric_lattice-astar", "2", "0.0115", "0.0115", "2/2", "0.0115", "0.0115", "2/2",
+             "inf", "0.0030", "1/2"],
         ])
         self.assertTrue(os.path.exists(os.path.join(self.tmp.name, "best_cost_vs_time.png")))
         self.assertIn("plot: " + os.path.join(self.tmp.name, "best_cost_vs_time.png"), lines)
