@@ -25,10 +25,16 @@ run() {  # title, then mpm bench's arguments
 }
 
 echo "# $(date -u +%F) commit $(git rev-parse --short HEAD)$(git diff --quiet || echo '+dirty'), load: $(cut -d' ' -f1-3 /proc/loadavg)"
+# The lattice planners on whole sets (they end in milliseconds), the sampling planners,
+# which run to the limit, on the first $first tasks.
+run "2 links, arm2_cfg_hard, lattice planners" --tasks scenes/tasks/arm2_cfg_hard.json \
+  --planners "$lattice" --out "$out/arm2_lattice"
+run "3 links, arm3_cfg, lattice planners" --tasks scenes/tasks/arm3_cfg.json \
+  --planners "$lattice" --out "$out/arm3_lattice"
 run "2 links, arm2_cfg_hard, first $first" --tasks scenes/tasks/arm2_cfg_hard.json --first "$first" \
-  --planners "$lattice,$sampling,bitstar" --out "$out/arm2"
+  --planners "lattice-arastar,$sampling,bitstar" --out "$out/arm2"
 # BIT* (OMPL 1.5.2) crashes on this set's task index 7 (docs/RESULTS.md).
 run "3 links, arm3_cfg, first $first" --tasks scenes/tasks/arm3_cfg.json --first "$first" \
-  --planners "$lattice,$sampling" --out "$out/arm3"
+  --planners "lattice-arastar,$sampling" --out "$out/arm3"
 run "4 links, arm4_cfg, all" --tasks scenes/tasks/arm4_cfg.json \
   --planners lattice-arastar,lattice-astar --out "$out/arm4"

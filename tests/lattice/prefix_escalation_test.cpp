@@ -197,17 +197,17 @@ TEST(PrefixEscalation, BothWaysOnlyWhereTheProblemIsReversible) {
 }
 
 // ARA* under the escalation: a task its iterations end within the first run's expansions
-// is ARA*'s alone; a harder one goes on, once it has a path, as A*'s second run, which is
-// then the very search A* makes after its own first run, and its optimum, proven, is the
-// last solution. Every solution before it lies within its weight of the optimum, none
-// dearer than the one before.
+// is ARA*'s alone; a harder one goes on as A*'s second run, which is then the very search A*
+// makes after its own first run (same expansions in all, if the iterations had a path; else
+// a Weighted A* finds one first), and its optimum, proven, is the last solution. Every
+// solution before it lies within its weight of the optimum, none dearer than the one before.
 TEST(PrefixEscalation, AnytimeHandsAHardTaskToTheSecondRunOfAStar) {
-  int escalated = 0, alone = 0;
-  forRandomTasks(5, 20, [&](World& world, const LatticeTask& task, int trial) {
+  int alone = 0, handed_with_a_path = 0, handed_without = 0;
+  forRandomTasks(5, 200, [&](World& world, const LatticeTask& task, int trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     LatticePlannerOptions options = twoThenThree();
     options.anytime.enabled = true;
-    options.anytime.initial_weight = 4.0;
+    options.anytime.initial_weight = 2.0;
     options.anytime.weight_step = 1.0;
     std::vector<AnytimeSolution> seen;
     LatticePlanHooks hooks;
@@ -241,19 +241,25 @@ TEST(PrefixEscalation, AnytimeHandsAHardTaskToTheSecondRunOfAStar) {
       ++alone;
       return;
     }
-    ++escalated;
-    EXPECT_TRUE(astar.escalated);
-    // ARA*'s iterations made kAfter expansions, or more if the first took more; A*'s first
-    // run made kAfter.
-    const std::uint64_t first = std::max(kAfter, seen.front().expansions);
-    EXPECT_EQ(plan.search.stats.expansions, first + astar.search.stats.expansions - kAfter);
-    EXPECT_EQ(plan.backward, astar.backward);
+    // A* may end within the first run where ARA*'s iterations take longer: nothing to compare.
+    if (!astar.escalated) return;
+    if (seen.front().expansions <= kAfter) {
+      ++handed_with_a_path;
+      EXPECT_EQ(plan.search.stats.expansions, astar.search.stats.expansions);
+    } else {
+      ++handed_without;
+      EXPECT_EQ(seen.front().weight, options.anytime.initial_weight);
+      EXPECT_GT(plan.search.stats.expansions, kAfter);
+    }
     EXPECT_EQ(plan.weight, 1.0) << "the second run is A*";
+    // A* answered with a path cheaper than the last one kept (else that one stays).
     if (seen.size() == 1 || seen[seen.size() - 2].cost > astar.search.cost) {
       EXPECT_EQ(plan.path, astar.path);
+      EXPECT_EQ(plan.backward, astar.backward);
     }
   });
-  EXPECT_GT(escalated, 3) << "no task was hard enough to go on as A*: a useless test";
+  EXPECT_GT(handed_with_a_path, 3) << "no task was hard enough to go on as A*: a useless test";
+  EXPECT_GT(handed_without, 3) << "no task went on as WA* first: that way untested";
   EXPECT_GT(alone, 0);
 }
 

@@ -208,30 +208,6 @@ TEST(AnytimeSearch, ExpansionLimitBetweenIterationsKeepsTheBestSoFar) {
   EXPECT_EQ(r.search.cost, r.solutions.back().cost);
 }
 
-// The limit that holds only with a solution: below the first iteration's expansions it
-// waits for that iteration to end, above it it stops the later ones there; `ended` says so.
-TEST(AnytimeSearch, SolvedExpansionLimitWaitsForAPath) {
-  GridProblem grid = detourGrid();
-  const AnytimeResult full = anytimeSearch(grid, grid.start(), anytime(3.0, 0.5, false));
-  ASSERT_GE(full.solutions.size(), 3u);
-  EXPECT_EQ(full.ended, SearchStatus::kSolved);
-  const std::uint64_t first = full.solutions.front().expansions;
-  for (std::uint64_t limit :
-       {std::uint64_t{1}, first / 2, first + 1, full.solutions[1].expansions + 1}) {
-    SCOPED_TRACE("limit " + std::to_string(limit));
-    AnytimeOptions options = anytime(3.0, 0.5, false);
-    options.solved_expansion_limit = limit;
-    const AnytimeResult r = anytimeSearch(grid, grid.start(), options);
-    EXPECT_EQ(r.ended, SearchStatus::kExpansionLimit);
-    EXPECT_EQ(r.search.status, SearchStatus::kSolved);
-    EXPECT_FALSE(r.proven_optimal);
-    ASSERT_FALSE(r.solutions.empty());
-    EXPECT_EQ(r.solutions.front().path, full.solutions.front().path);
-    EXPECT_EQ(r.search.stats.expansions, std::max(limit, first));
-    EXPECT_EQ(r.search.cost, r.solutions.back().cost);
-  }
-}
-
 TEST(AnytimeSearch, StoppedBeforeAnySolutionSaysWhy) {
   GridProblem grid = detourGrid();
   AnytimeOptions options = anytime(3.0, 0.5, false);

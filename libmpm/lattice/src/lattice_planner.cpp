@@ -142,31 +142,43 @@ bool searchesBothWays(LatticeProblem& problem, const PrefixEscalation& escalatio
   return both;
 }
 
-/// The run after the restart: the forward problem's prefix heuristic widened already,
-/// `budget` expansions left, from both ends if `backward` is given.
-SearchResult searchWidened(const SearchDirection& forward, const SearchOptions& options,
-                           const PrefixEscalation& escalation, std::uint64_t budget,
-                           const std::function<bool()>& stop, const BackwardFactory& backward,
-                           EscalationOutcome* outcome) {
-  if (backward) {
-    const SearchDirection back = backward();
-    const HeuristicStop backward_stop(back.problem, stop);
-    back.problem.widenPrefixHeuristic(escalation.cells);
+/// The run after the restart: the forward problem's prefix heuristic widened already, and
+/// the search from the goal, if `backward` is given, made and widened here (and lent the
+/// stop while this lives). Searches run one after another (ARA* asks for two) share them.
+class WidenedSearch {
+ public:
+  WidenedSearch(const SearchDirection& forward, const PrefixEscalation& escalation,
+                const std::function<bool()>& stop, const BackwardFactory& backward)
+      : forward_(forward), escalation_(escalation) {
+    if (!backward) return;
+    back_.emplace(backward());
+    back_stop_.emplace(back_->problem, stop);
+    back_->problem.widenPrefixHeuristic(escalation.cells);
     // Its distance to the start covers the cells the distance to the goal has checked.
-    forward.problem.sharePrefixChecks(back.problem);
-    return searchBothWays(forward, back, options, escalation, budget, outcome);
+    forward.problem.sharePrefixChecks(back_->problem);
   }
-  SearchOptions second = options;
-  second.max_expansions = budget;
-  return bestFirstSearch(forward.searched, forward.start, second);
-}
+
+  SearchResult run(const SearchOptions& options, std::uint64_t budget, EscalationOutcome* outcome) {
+    if (back_) return searchBothWays(forward_, *back_, options, escalation_, budget, outcome);
+    SearchOptions second = options;
+    second.max_expansions = budget;
+    return bestFirstSearch(forward_.searched, forward_.start, second);
+  }
+
+ private:
+  const SearchDirection& forward_;
+  const PrefixEscalation& escalation_;
+  std::optional<SearchDirection> back_;
+  std::optional<HeuristicStop> back_stop_;  // released before back_'s problem
+};
 
 /// ARA* under the escalation: the iterations run with the problem's prefix heuristic for
-/// `escalation.after` expansions, as A*'s first run does, or until the first iteration ends
-/// if that takes longer: a path to keep comes first. A task they have not ended by then is
-/// hard; the rest of the budget goes to A*'s second run (the wider prefix heuristic, both
-/// ways), which answers it with the optimum, proven, where ARA* started over at a weight
-/// would have to prove it again from scratch.
+/// `escalation.after` expansions, as A*'s first run does. A task they have not ended by then
+/// is hard, and goes on as A*'s second run (the wider prefix heuristic, both ways), whose
+/// optimum, proven, is the last solution: ARA* started over at a weight would have to pay
+/// its weighted iterations again before the proof. If the iterations had not found a path
+/// yet, a Weighted A* at the initial weight with the wider heuristic, both ways, finds one
+/// first, to keep while the proof runs.
 AnytimeResult anytimeWithEscalation(const SearchDirection& forward, const AnytimeOptions& anytime,
                                     const PrefixEscalation& escalation,
                                     const AnytimeCallback& on_solution,
@@ -180,12 +192,9 @@ AnytimeResult anytimeWithEscalation(const SearchDirection& forward, const Anytim
   const bool widen = canWiden(problem, anytime.search, escalation);
   const bool both = widen && searchesBothWays(problem, escalation, backward);
   AnytimeOptions first = anytime;
-  if (widen) first.solved_expansion_limit = escalation.after;
+  if (widen) first.search.max_expansions = escalation.after;
   AnytimeResult result = anytimeSearch(forward.searched, forward.start, first, on_solution);
-  if (!widen || result.ended != SearchStatus::kExpansionLimit ||
-      result.search.stats.expansions >= anytime.search.max_expansions) {
-    return result;
-  }
+  if (!widen || result.ended != SearchStatus::kExpansionLimit) return result;
   if (stop()) {
     result.ended = SearchStatus::kTimeout;
     if (result.solutions.empty()) result.search.status = SearchStatus::kTimeout;
@@ -194,37 +203,57 @@ AnytimeResult anytimeWithEscalation(const SearchDirection& forward, const Anytim
   if (!problem.widenPrefixHeuristic(escalation.cells)) return result;
   if (outcome) outcome->escalated = true;
   if (on_restart) on_restart();
-  SearchOptions proof = anytime.search;
-  proof.weight = 1.0;
-  const std::uint64_t budget = anytime.search.max_expansions - result.search.stats.expansions;
-  const SearchResult second = searchWidened(forward, proof, escalation, budget, stop,
-                                            both ? backward : BackwardFactory{}, outcome);
-  const std::uint64_t memory =
-      std::max(result.search.stats.memory_bytes, second.stats.memory_bytes);
-  addRun(result.search.stats, second.stats);
-  result.search.stats.memory_bytes = memory;
-  result.weight = 1.0;
-  result.ended = second.status;
-  if (second.status == SearchStatus::kSolved) {
-    AnytimeSolution solution;
-    solution.path = second.path;
-    solution.cost = second.cost;
-    // The optimum, which the last path may equal but for rounding: keep the one reported.
-    if (!result.solutions.empty() && result.solutions.back().cost <= second.cost) {
-      solution.path = result.solutions.back().path;
-      solution.cost = result.solutions.back().cost;
+  WidenedSearch widened(forward, escalation, stop, both ? backward : BackwardFactory{});
+
+  std::uint64_t memory = result.search.stats.memory_bytes;
+  bool answer_backward = false;
+  auto run = [&](double weight) {
+    SearchOptions options = anytime.search;
+    options.weight = weight;
+    EscalationOutcome way;
+    const SearchResult searched =
+        widened.run(options, anytime.search.max_expansions - result.search.stats.expansions, &way);
+    memory = std::max(memory, searched.stats.memory_bytes);
+    addRun(result.search.stats, searched.stats);
+    result.search.stats.memory_bytes = memory;
+    result.weight = weight;
+    if (searched.status == SearchStatus::kSolved) {
+      AnytimeSolution solution;
+      solution.weight = weight;
+      solution.bound = weight;
+      solution.path = searched.path;
+      solution.cost = searched.cost;
+      // No dearer than the last: the optimum may equal it but for rounding, and a weighted
+      // path need not undercut the iterations' (none here, but the rule is the same).
+      if (!result.solutions.empty() && result.solutions.back().cost <= searched.cost) {
+        solution.path = result.solutions.back().path;
+        solution.cost = result.solutions.back().cost;
+      } else {
+        answer_backward = way.backward;
+      }
+      solution.proven_optimal = weight == 1.0;
+      if (solution.proven_optimal) solution.bound = 1.0;
+      solution.expansions = result.search.stats.expansions;
+      solution.time_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin)
+              .count();
+      result.solutions.push_back(solution);
+      if (on_solution) on_solution(result.solutions.back());
+      result.proven_optimal = solution.proven_optimal;
+      result.search.path = solution.path;
+      result.search.cost = solution.cost;
     }
-    solution.proven_optimal = true;
-    solution.expansions = result.search.stats.expansions;
-    solution.time_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-    result.solutions.push_back(solution);
-    if (on_solution) on_solution(result.solutions.back());
-    result.proven_optimal = true;
-    result.search.path = solution.path;
-    result.search.cost = solution.cost;
+    return searched.status;
+  };
+  SearchStatus status = SearchStatus::kSolved;
+  if (result.solutions.empty() && anytime.initial_weight > 1.0) {
+    status = run(anytime.initial_weight);
+    if (status == SearchStatus::kSolved && stop()) status = SearchStatus::kTimeout;
   }
-  result.search.status = result.solutions.empty() ? second.status : SearchStatus::kSolved;
+  if (status == SearchStatus::kSolved) status = run(1.0);
+  result.ended = status;
+  result.search.status = result.solutions.empty() ? status : SearchStatus::kSolved;
+  if (outcome) outcome->backward = answer_backward;
   return result;
 }
 
@@ -263,8 +292,8 @@ SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOp
   if (on_restart) on_restart();
   const std::uint64_t budget = options.max_expansions - result.stats.expansions;
   const SearchStats before = result.stats;
-  result = searchWidened(forward, options, escalation, budget, stop,
-                         both ? backward : BackwardFactory{}, outcome);
+  WidenedSearch widened(forward, escalation, stop, both ? backward : BackwardFactory{});
+  result = widened.run(options, budget, outcome);
   addRun(result.stats, before);
   return result;
 }

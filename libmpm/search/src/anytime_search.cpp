@@ -268,14 +268,12 @@ class Anytime {
     solution.expansions = stats_.expansions;
     solution.time_ms = msSinceBegin();
     result.solutions.push_back(solution);
-    ++published_;
     if (on_solution_) on_solution_(result.solutions.back());
   }
 
   /// The expansion limit, the memory limit and the stop (cheap checks first).
   bool limitReached() {
-    if (stats_.expansions >= options_.search.max_expansions ||
-        (published_ > 0 && stats_.expansions >= options_.solved_expansion_limit)) {
+    if (stats_.expansions >= options_.search.max_expansions) {
       stopped_ = SearchStatus::kExpansionLimit;
       return true;
     }
@@ -375,7 +373,6 @@ class Anytime {
   std::uint32_t iteration_ = 0;
   std::uint32_t goal_ = kNoNode;
   std::uint64_t closed_ = 0;
-  std::size_t published_ = 0;  ///< solutions so far
   SearchStatus stopped_ = SearchStatus::kTimeout;
   SearchStats stats_;
   Clock::time_point begin_;

@@ -60,10 +60,11 @@ struct PrefixEscalation {
 /// 1, each reported as found (LatticePlanHooks::on_solution). Under PrefixEscalation the
 /// iterations get the first run's `after` expansions; a task they have not ended by then
 /// goes on as A*'s second run (wider prefix heuristic, both ways), whose optimum is the last
-/// solution: ARA*'s iterations share one open list and one state table, which a restart with
-/// another heuristic would throw away, so a restarted ARA* would pay its weighted iterations
-/// again before the proof that A* gives at once. No shortcut: the iterations improve the path
-/// themselves, and a shortcut of one iteration's path could come out cheaper than the next
+/// solution, after a Weighted A* at `initial_weight` in the same way if the iterations had
+/// no path yet. ARA*'s iterations share one open list and one state table, which a restart
+/// with another heuristic would throw away, so a restarted ARA* would pay its weighted
+/// iterations again before the proof that A* gives at once. No shortcut: the iterations improve the
+/// path themselves, and a shortcut of one iteration's path could come out cheaper than the next
 /// iteration's, so that the reported costs would no longer fall monotonically.
 struct LatticeAnytime {
   bool enabled = false;

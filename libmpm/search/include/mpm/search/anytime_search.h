@@ -34,7 +34,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <vector>
 
 #include "mpm/search/best_first_search.h"
@@ -51,10 +50,6 @@ struct AnytimeOptions {
   double weight_step = kDefaultWeightStep;
   /// Lazy evaluation, the limits, the stop callback and the deadline; `weight` is ignored.
   SearchOptions search;
-  /// An expansion limit that holds only once an iteration has ended with a solution: the
-  /// search then ends with `ended` kExpansionLimit (a caller that hands hard tasks to
-  /// another search wants a path to keep first, however many expansions it takes).
-  std::uint64_t solved_expansion_limit = std::numeric_limits<std::uint64_t>::max();
 };
 
 /// The solution of one iteration.
