@@ -1,7 +1,8 @@
-// mpm render: a scene seen from above, with the arm in a configuration or along a plan, as a
-// PNG or SVG still or an animated GIF.
+// mpm render: a scene seen from above or through a perspective camera, with the arm in a
+// configuration or along a plan, as a PNG or SVG still or an animated GIF.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -13,6 +14,7 @@
 #include "commands.h"
 #include "mpm/lattice/lattice.h"
 #include "mpm/mujoco/collision_checker.h"
+#include "mpm/render/camera.h"
 #include "mpm/render/gif_codec.h"
 #include "mpm/render/mujoco_renderer.h"
 #include "mpm/render/planar_drawer.h"
@@ -31,11 +33,23 @@ constexpr double kMaxGifPixels = 1 << 28;
 const char kUsage[] =
     "usage: mpm render [scene options] [--config a,b,... | --path PLAN.json]\n"
     "                  [--width W] [--height H] [--renderer auto|mujoco|2d] [--frame-step K]\n"
-    "                  --out F.png|F.gif|F.svg\n"
-    "Draws the scene from above: obstacles, the arm at --config (radians; default all\n"
-    "zeros) or, for a plan that `mpm plan --path-out` wrote, in its start pose with the goal\n"
-    "pose faded, the end effector's trace and an xy task's goal. A .gif animates the arm\n"
-    "along the plan. Give the scene options the plan was made with.\n\n"
+    "                  [--view top|perspective] [--azimuth A] [--elevation E] [--distance D]\n"
+    "                  [--lookat x,y,z] --out F.png|F.gif|F.svg\n"
+    "Draws the scene: obstacles, the arm at --config (radians; default all zeros) or, for a\n"
+    "plan that `mpm plan --path-out` wrote, in its start pose with the goal pose faded, the\n"
+    "end effector's trace and the goal (an xy task's tolerance disc, a cfg task's end-effector\n"
+    "point). A .gif animates the arm along the plan. Give the scene options the plan was made\n"
+    "with.\n\n"
+    "  --view V               top (straight down, to scale) or perspective (MuJoCo's renderer\n"
+    "                         only); default: top for a planar arm (every joint axis along z),\n"
+    "                         perspective for any other\n"
+    "  --azimuth A, --elevation E, --distance D, --lookat x,y,z\n"
+    "                         the perspective camera as MuJoCo's free camera: degrees about +z\n"
+    "                         from +x, degrees of tilt in [-90, 90] (negative looks down),\n"
+    "                         metres from the look-at point; any of them implies perspective.\n"
+    "                         Default: azimuth 135, elevation -30, looking at the centre of a\n"
+    "                         sphere holding the map and all the arm can reach, from where it\n"
+    "                         is seen whole\n"
     "  --width W, --height H  image size in pixels, 16..4096 (default 640 x 640)\n"
     "  --renderer R           auto (default: MuJoCo's renderer offscreen if an OpenGL context\n"
     "                         can be made, else 2d), mujoco, or 2d (a plain drawing of the\n"
@@ -58,6 +72,55 @@ Format formatOf(const std::string& out) {
   if (endsWith(".gif")) return Format::kGif;
   if (endsWith(".svg")) return Format::kSvg;
   throw cli::UsageError("--out: '" + out + "' does not end in .png, .gif or .svg");
+}
+
+// The perspective camera: the options given, the framing default for the others.
+render::Camera cameraOption(const cli::Arguments& args, const mujoco::Scene& scene,
+                            const std::optional<render::GoalMarker>& goal, int width, int height) {
+  render::Sphere seen = render::sceneSphere(scene);
+  if (goal) {  // the goal in view too, even out of reach
+    const auto& p = goal->point;
+    const double d =
+        std::hypot(p[0] - seen.centre[0], p[1] - seen.centre[1], p[2] - seen.centre[2]);
+    seen.radius = std::max(seen.radius, d + goal->radius);
+  }
+  const double azimuth = args.number("azimuth", render::Camera::kDefaultAzimuth, -1e6, 1e6);
+  const double elevation = args.number("elevation", render::Camera::kDefaultElevation, -90.0, 90.0);
+  render::Camera camera = render::frameSphere(
+      seen, render::fieldOfView(scene), static_cast<double>(width) / height, azimuth, elevation);
+  if (args.has("distance")) {
+    camera.distance = args.number("distance", 0.0, 0.0, 1e6);
+    if (!(camera.distance > 0.0)) {
+      throw cli::UsageError("--distance: " + *args.text("distance") + " is not > 0");
+    }
+  }
+  if (args.has("lookat")) {
+    const std::vector<double> v = *args.numbers("lookat");
+    if (v.size() != 3) {
+      throw cli::UsageError("--lookat: '" + *args.text("lookat") + "' is not three numbers x,y,z");
+    }
+    camera.lookat = {v[0], v[1], v[2]};
+  }
+  return camera;
+}
+
+// What the plan's goal looks like: an xy goal's disc at the height of the end effector at
+// the start, a cfg goal's end-effector point. (A position goal is a kSphere of its
+// tolerance about its point.)
+std::optional<render::GoalMarker> goalMarker(const PlanFile& plan, const Lattice& lattice,
+                                             mujoco::CollisionChecker& checker,
+                                             const std::vector<double>& start) {
+  if (plan.goal_xy) {
+    const double z = checker.endEffector(start.data())[2];
+    return render::GoalMarker{{plan.goal_xy->x, plan.goal_xy->y, z},
+                              plan.goal_xy->tolerance,
+                              render::GoalMarker::Shape::kDisc};
+  }
+  if (plan.goal_units) {
+    const std::vector<double> q = lattice.toRadians(*plan.goal_units);
+    return render::GoalMarker{checker.endEffector(q.data()), 0.0, render::GoalMarker::Shape::kDisc};
+  }
+  return std::nullopt;
 }
 
 std::vector<double> configOption(const cli::Arguments& args, const mujoco::Scene& scene) {
@@ -84,8 +147,9 @@ std::vector<std::size_t> frameSteps(std::size_t configurations, long frame_step,
 }
 
 int runRender(const std::vector<std::string>& argv) {
-  std::set<std::string> valued = {"config",   "path",       "width", "height",
-                                  "renderer", "frame-step", "out"};
+  std::set<std::string> valued = {"config",   "path",       "width",    "height",
+                                  "renderer", "frame-step", "out",      "view",
+                                  "azimuth",  "elevation",  "distance", "lookat"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {});
   if (!args.has("out")) throw cli::UsageError("--out is required");
@@ -107,6 +171,23 @@ int runRender(const std::vector<std::string>& argv) {
     throw cli::UsageError("--frame-step applies to .gif output only");
   }
   const long frame_step = args.integer("frame-step", 0, 1, 1L << 30);
+  const std::string view_name = args.text("view").value_or("");
+  if (!view_name.empty() && view_name != "top" && view_name != "perspective") {
+    throw cli::UsageError("--view: expected top or perspective, got '" + view_name + "'");
+  }
+  bool camera_given = false;
+  for (const char* o : {"azimuth", "elevation", "distance", "lookat"}) {
+    if (args.has(o) && view_name == "top") {
+      throw cli::UsageError(std::string("--") + o +
+                            " sets the perspective camera: not with --view top");
+    }
+    camera_given = camera_given || args.has(o);
+  }
+  const bool perspective_asked = view_name == "perspective" || camera_given;
+  if (perspective_asked && (format == Format::kSvg || renderer_name == "2d")) {
+    throw cli::UsageError(
+        "the perspective view needs MuJoCo's renderer: the 2d drawer and .svg show the top view");
+  }
   cli::requireWritable(out);
 
   const auto scene = mujoco::Scene::load(cli::sceneSource(args));
@@ -124,43 +205,51 @@ int runRender(const std::vector<std::string>& argv) {
       std::cerr << "mpm render: " << note << "\n";
     }
     path = plan.path;
+    const Lattice lattice(plan.units, scene->jointRanges());
     if (!path.empty()) {
       start = path.front();
       goal_pose = render::ArmPose{path.back(), render::style::kFadedOpacity};
     } else {  // an unsolved plan: show its task
-      const Lattice lattice(plan.units, scene->jointRanges());
       start = lattice.toRadians(plan.start_units);
       if (plan.goal_units) {
         goal_pose =
             render::ArmPose{lattice.toRadians(*plan.goal_units), render::style::kFadedOpacity};
       }
     }
-    if (plan.goal_xy) {
-      picture.goal =
-          render::GoalMarker{{plan.goal_xy->x, plan.goal_xy->y}, plan.goal_xy->tolerance};
-    }
-    for (const auto& q : path) {
-      const auto p = checker.endEffector(q.data());
-      picture.trace.push_back({p[0], p[1]});
-    }
+    picture.goal = goalMarker(plan, lattice, checker, start);
+    for (const auto& q : path) picture.trace.push_back(checker.endEffector(q.data()));
   }
   if (goal_pose) picture.poses.push_back(*goal_pose);
   picture.poses.push_back({start, 1.0});
 
   render::PlanarGeometry geometry(scene);
   render::Bounds bounds = geometry.bounds();
-  if (picture.goal) bounds.add(picture.goal->point, picture.goal->radius);
+  if (picture.goal) bounds.add(picture.goal->xy(), picture.goal->radius);
   const render::View view = render::fitView(bounds, width, height);
+  // Planar arms are seen to scale from above, as they always were; others in perspective.
+  const bool perspective =
+      perspective_asked || (view_name.empty() && format != Format::kSvg && renderer_name != "2d" &&
+                            !render::isPlanarArm(*scene));
 
   std::unique_ptr<render::PictureRenderer> renderer;
   std::string note;
   if (format != Format::kSvg && renderer_name != "2d") {
     std::string why;
-    renderer = render::MujocoRenderer::create(scene, view, &why);
-    if (!renderer && renderer_name == "mujoco") {
-      throw std::runtime_error("--renderer mujoco: no OpenGL context: " + why);
+    if (perspective) {
+      const render::Camera camera = cameraOption(args, *scene, picture.goal, width, height);
+      renderer = render::MujocoRenderer::create(scene, camera, width, height, &why);
+    } else {
+      renderer = render::MujocoRenderer::create(scene, view, &why);
     }
-    if (!renderer) note = " (MuJoCo's renderer is unavailable: " + why + ")";
+    if (!renderer && (renderer_name == "mujoco" || perspective_asked)) {
+      throw std::runtime_error(
+          std::string(renderer_name == "mujoco" ? "--renderer mujoco" : "the perspective view") +
+          ": no OpenGL context: " + why);
+    }
+    if (!renderer) {
+      note = " (MuJoCo's renderer is unavailable: " + why + (perspective ? "; the top view" : "") +
+             ")";
+    }
   }
   if (!renderer && format != Format::kSvg) {
     renderer = std::make_unique<render::PlanarRenderer>(scene, view);

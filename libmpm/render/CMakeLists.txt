@@ -7,6 +7,8 @@ find_package(GIF REQUIRED)
 find_package(OpenGL COMPONENTS EGL)
 
 add_library(mpm_render STATIC
+  src/bitmap_font.cpp
+  src/camera.cpp
   src/cspace.cpp
   src/drawing.cpp
   src/egl_context.cpp
@@ -14,6 +16,7 @@ add_library(mpm_render STATIC
   src/gif_codec.cpp
   src/image.cpp
   src/mujoco_renderer.cpp
+  src/picture_geoms.cpp
   src/planar_drawer.cpp
   src/planar_geometry.cpp
   src/png_codec.cpp

@@ -86,13 +86,13 @@ py::array_t<std::uint8_t> renderPicture(PyScene& self, const py::object& what, i
       mujoco::CollisionChecker checker(self.ptr());
       for (const auto& q : request.path) {
         const auto p = checker.endEffector(q.data());
-        picture.trace.push_back({p[0], p[1]});
+        picture.trace.push_back(p);
       }
     }
     picture.poses.push_back({request.path.front(), 1.0});
     const render::PlanarGeometry geometry(self.ptr());
     render::Bounds bounds = geometry.bounds();
-    if (picture.goal) bounds.add(picture.goal->point, picture.goal->radius);
+    if (picture.goal) bounds.add(picture.goal->xy(), picture.goal->radius);
     const render::View view = render::fitView(bounds, width, height);
     std::unique_ptr<render::PictureRenderer> renderer;
     if (renderer_name != "2d") {

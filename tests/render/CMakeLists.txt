@@ -1,9 +1,12 @@
 add_executable(render_tests
+  bitmap_font_test.cpp
+  camera_test.cpp
   cspace_test.cpp
   drawing_test.cpp
   elementary_solution_test.cpp
   gif_codec_test.cpp
   mujoco_renderer_test.cpp
+  picture_geoms_test.cpp
   planar_drawer_test.cpp
   planar_geometry_test.cpp
   png_codec_test.cpp

@@ -7,6 +7,7 @@
 #include "mjcf.h"
 #include "mpm/render/planar_geometry.h"
 #include "mujoco_fixture.h"
+#include "yaw_pitch_arm.h"
 
 namespace mpm::render {
 namespace {
@@ -79,6 +80,69 @@ TEST_F(MujocoRendererTest, SamePictureSameBytes) {
   auto other = MujocoRenderer::create(scene_, view_, &why);
   ASSERT_TRUE(other) << why;
   EXPECT_TRUE(other->render(picture) == a);
+}
+
+// Where a world point lands in a width x height image through `camera` (pinhole, the
+// model's vertical field of view), by the camera's own pose.
+Point projectToPixel(const Camera& camera, double fovy, int width, int height, const Point3& p) {
+  const CameraPose c = poseOf(camera);
+  const Point3 right = {c.forward[1] * c.up[2] - c.forward[2] * c.up[1],
+                        c.forward[2] * c.up[0] - c.forward[0] * c.up[2],
+                        c.forward[0] * c.up[1] - c.forward[1] * c.up[0]};
+  Point3 d;
+  for (int i = 0; i < 3; ++i) d[i] = p[i] - c.position[i];
+  auto dot = [](const Point3& a, const Point3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  const double t = std::tan(0.5 * fovy * M_PI / 180.0);
+  const double z = dot(d, c.forward);
+  const double aspect = static_cast<double>(width) / height;
+  return {0.5 * width * (1.0 + dot(d, right) / (z * t * aspect)),
+          0.5 * height * (1.0 - dot(d, c.up) / (z * t))};
+}
+
+class PerspectiveRendererTest : public test::MujocoTest {};
+
+TEST_F(PerspectiveRendererTest, ThingsAppearWhereTheCameraProjectsThem) {
+  // A red box on the left of the arm, a blue ball on its right, no floor: black around.
+  const auto scene = Scene::load(SceneSource::fromString(test::yawPitchPitchArm(
+      "<geom name=\"crate\" type=\"box\" size=\"0.12 0.12 0.12\" pos=\"0.3 0.6 0.3\" "
+      "rgba=\"0.9 0.1 0.1 1\"/>"
+      "<geom name=\"ball\" type=\"sphere\" size=\"0.1\" pos=\"0.4 -0.6 0.3\" "
+      "rgba=\"0.1 0.2 0.9 1\"/>")));
+  const int width = 200, height = 150;
+  const Camera camera = frameSphere(sceneSphere(*scene), fieldOfView(*scene), 200.0 / 150.0);
+  std::string why;
+  auto renderer = MujocoRenderer::create(scene, camera, width, height, &why);
+  if (!renderer) GTEST_SKIP() << "no OpenGL context: " << why;
+  Picture picture;
+  picture.poses.push_back({{0.0, -0.6, 1.0}, 1.0});
+  const Image image = renderer->render(picture);
+  ASSERT_EQ(image.width(), width);
+  ASSERT_EQ(image.height(), height);
+  auto at = [&](const Point3& p) {
+    const Point q = projectToPixel(camera, fieldOfView(*scene), width, height, p);
+    EXPECT_TRUE(image.contains(static_cast<int>(q[0]), static_cast<int>(q[1])));
+    return image.at(static_cast<int>(q[0]), static_cast<int>(q[1]));
+  };
+  const Rgb crate = at({0.3, 0.6, 0.3});
+  EXPECT_GT(crate.r, crate.b + 60) << int(crate.r) << " " << int(crate.g) << " " << int(crate.b);
+  const Rgb ball = at({0.4, -0.6, 0.3});
+  EXPECT_GT(ball.b, ball.r + 60) << int(ball.r) << " " << int(ball.g) << " " << int(ball.b);
+  const Rgb post = at({0.0, 0.0, 0.15});  // the grey post under the arm
+  EXPECT_GT(std::min({post.r, post.g, post.b}), 40);
+  const Rgb empty = at({-0.6, 0.0, 1.2});  // above and behind the arm: nothing there
+  EXPECT_LT(std::max({empty.r, empty.g, empty.b}), 40);
+
+  // The same picture gives the same bytes; another camera another picture.
+  EXPECT_TRUE(renderer->render(picture) == image);
+  Camera above = camera;
+  above.elevation = -89.0;
+  auto other = MujocoRenderer::create(scene, above, width, height, &why);
+  ASSERT_TRUE(other) << why;
+  EXPECT_FALSE(other->render(picture) == image);
+  EXPECT_THROW(MujocoRenderer::create(scene, Camera{0, 95, 1, {}}, width, height, &why),
+               std::invalid_argument);
 }
 
 }  // namespace

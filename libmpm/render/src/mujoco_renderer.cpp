@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include "egl_context.h"
+#include "mpm/render/picture_geoms.h"
 
 namespace mpm::render {
 namespace {
@@ -16,13 +18,14 @@ namespace {
 // arm's height range is well under a pixel.
 constexpr double kCameraDistance = 100.0;
 
-void initGeom(mjvGeom* g, int type, const mjtNum size[3], const mjtNum pos[3], const Rgba& c,
-              double opacity) {
-  const mjtNum identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  const float rgba[4] = {static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
-                         static_cast<float>(c.a * opacity)};
-  mjv_initGeom(g, type, size, pos, identity, rgba);
-  g->category = mjCAT_DECOR;
+float f(double v) { return static_cast<float>(v); }
+
+// The sphere holding `s` and the point `p` grown by `r`.
+Sphere grow(const Sphere& s, const Point3& p, double r) {
+  const double d = std::sqrt((p[0] - s.centre[0]) * (p[0] - s.centre[0]) +
+                             (p[1] - s.centre[1]) * (p[1] - s.centre[1]) +
+                             (p[2] - s.centre[2]) * (p[2] - s.centre[2]));
+  return d + r <= s.radius ? s : Sphere{s.centre, d + r};
 }
 
 }  // namespace
@@ -30,12 +33,15 @@ void initGeom(mjvGeom* g, int type, const mjtNum size[3], const mjtNum pos[3], c
 struct MujocoRenderer::Impl {
   std::unique_ptr<EglContext> gl;
   std::shared_ptr<const mujoco::Scene> scene;
-  View view;
-  mjModel* model = nullptr;  // a copy: the offscreen buffer's size lives in the model
+  int width = 0, height = 0;
+  std::optional<View> top;       // from above, or else
+  std::optional<Camera> camera;  // through this perspective camera
+  Sphere sphere;                 // the scene's: perspective sizes and depth range
+  mjModel* model = nullptr;      // a copy: the offscreen buffer's size lives in the model
   mjData* data = nullptr;
   mjvScene scn;
   mjvOption option;
-  mjvCamera camera;
+  mjvCamera free_camera;  // unused: the GL camera is set directly
   mjrContext context;
   int capacity = 0;
   double plane_z = 0.0;  // height of the arm's plane: where View's scale is exact
@@ -56,7 +62,7 @@ struct MujocoRenderer::Impl {
     mjv_makeScene(model, &scn, capacity);
     // Seen from straight above, shadows of lights from above fall beneath what casts them;
     // all they add are artefacts where two obstacles share a face.
-    scn.flags[mjRND_SHADOW] = 0;
+    if (top) scn.flags[mjRND_SHADOW] = 0;
   }
 
   void pose(const std::vector<double>& q) {
@@ -73,58 +79,110 @@ struct MujocoRenderer::Impl {
     mj_forward(model, data);
   }
 
-  mjvGeom* addGeom() { return scn.ngeom < scn.maxgeom ? &scn.geoms[scn.ngeom++] : nullptr; }
+  // Straight down from far above the view's centre, x to the right and y up; the frustum
+  // makes the plane z = plane_z exactly view.height / pixels_per_metre tall.
+  mjvGLCamera topCamera() const {
+    const double distance = kCameraDistance * depth;
+    mjvGLCamera cam;
+    std::memset(&cam, 0, sizeof cam);
+    cam.pos[0] = f(top->center[0]);
+    cam.pos[1] = f(top->center[1]);
+    cam.pos[2] = f(plane_z + distance);
+    cam.forward[2] = -1.0f;
+    cam.up[1] = 1.0f;
+    cam.frustum_near = f(distance - depth);
+    cam.frustum_far = f(distance + depth);
+    cam.frustum_top = f(cam.frustum_near * top->halfHeight() / distance);
+    cam.frustum_bottom = -cam.frustum_top;
+    return cam;
+  }
 
-  void addTrace(const std::vector<Point>& trace, std::size_t begin, std::size_t end,
-                double opacity) {
-    // OpenGL lines, whose width is in pixels: capsules (hundreds of triangles each)
-    // would triple the time of a frame.
-    const double width = style::kTraceWidthPixels;
-    const mjtNum size[3] = {width, width, width};
-    for (std::size_t i = begin; i + 1 < end; ++i) {
-      mjvGeom* g = addGeom();
-      if (!g) return;
-      const mjtNum pos[3] = {trace[i][0], trace[i][1], plane_z};
-      initGeom(g, mjGEOM_LINE, size, pos, style::kTrace, opacity);
-      mjv_makeConnector(g, mjGEOM_LINE, width, trace[i][0], trace[i][1], plane_z, trace[i + 1][0],
-                        trace[i + 1][1], plane_z);
+  // The model's vertical field of view; near and far planes just around `seen`.
+  mjvGLCamera perspectiveCamera(const Sphere& seen) const {
+    const CameraPose p = poseOf(*camera);
+    double d = 0.0;
+    for (int i = 0; i < 3; ++i) d += (seen.centre[i] - p.position[i]) * p.forward[i];
+    const double margin = 1.1 * seen.radius;
+    mjvGLCamera cam;
+    std::memset(&cam, 0, sizeof cam);
+    for (int i = 0; i < 3; ++i) {
+      cam.pos[i] = f(p.position[i]);
+      cam.forward[i] = f(p.forward[i]);
+      cam.up[i] = f(p.up[i]);
     }
+    const double near = std::max(d - margin, 1e-3 * (std::abs(d) + margin));
+    cam.frustum_near = f(near);
+    cam.frustum_far = f(std::max(d + margin, 2.0 * near));
+    cam.frustum_top = f(near * std::tan(0.5 * model->vis.global.fovy * M_PI / 180.0));
+    cam.frustum_bottom = -cam.frustum_top;
+    return cam;
   }
 };
 
 MujocoRenderer::MujocoRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 MujocoRenderer::~MujocoRenderer() = default;
 
+namespace {
+
+// The context and the model copy, sized for width x height; nullptr with `why` if either fails.
+template <typename Impl>
+bool makeContext(Impl& r, int width, int height, std::string* why) {
+  r.gl = EglContext::create(why);
+  if (!r.gl) return false;
+  r.width = width;
+  r.height = height;
+  r.model = mj_copyModel(nullptr, &r.scene->model());
+  r.data = mj_makeData(r.model);
+  r.model->vis.global.offwidth = width;
+  r.model->vis.global.offheight = height;
+  if (r.top) {
+    // Seen from straight above, every upward face mirrors the headlight (which sits at the
+    // camera) back into it and washes out to white; the model's own lights keep theirs.
+    for (float& s : r.model->vis.headlight.specular) s = 0.0f;
+  }
+  mjv_defaultOption(&r.option);
+  mjv_defaultCamera(&r.free_camera);
+  mjr_defaultContext(&r.context);
+  mjr_makeContext(r.model, &r.context, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
+  if (r.context.offWidth < width || r.context.offHeight < height) {
+    *why = "MuJoCo's offscreen buffer is smaller than " + std::to_string(width) + " x " +
+           std::to_string(height);
+    return false;
+  }
+  r.sphere = sceneSphere(*r.scene);
+  return true;
+}
+
+}  // namespace
+
 std::unique_ptr<MujocoRenderer> MujocoRenderer::create(std::shared_ptr<const mujoco::Scene> scene,
                                                        const View& view, std::string* why) {
   auto impl = std::make_unique<Impl>();
-  impl->gl = EglContext::create(why);
-  if (!impl->gl) return nullptr;
   impl->scene = std::move(scene);
-  impl->view = view;
-  const mjModel* m = &impl->scene->model();
-  impl->model = mj_copyModel(nullptr, m);
-  impl->data = mj_makeData(impl->model);
-  impl->model->vis.global.offwidth = view.width;
-  impl->model->vis.global.offheight = view.height;
-  // Seen from straight above, every upward face mirrors the headlight (which sits at the
-  // camera) back into it and washes out to white; the model's own lights keep theirs.
-  for (float& s : impl->model->vis.headlight.specular) s = 0.0f;
-  mjv_defaultOption(&impl->option);
-  mjv_defaultCamera(&impl->camera);
-  mjr_defaultContext(&impl->context);
-  mjr_makeContext(impl->model, &impl->context, mjFONTSCALE_100);
-  mjr_setBuffer(mjFB_OFFSCREEN, &impl->context);
-  if (impl->context.offWidth < view.width || impl->context.offHeight < view.height) {
-    *why = "MuJoCo's offscreen buffer is smaller than " + std::to_string(view.width) + " x " +
-           std::to_string(view.height);
-    return nullptr;
-  }
+  impl->top = view;
+  if (!makeContext(*impl, view.width, view.height, why)) return nullptr;
   impl->pose({});
   const int base_joint = impl->scene->joints().front().joint_id;
   impl->plane_z = impl->data->xanchor[3 * base_joint + 2];
   const double half_diagonal = std::hypot(view.width, view.height) / 2 / view.pixels_per_metre;
-  impl->depth = 2.0 * std::max({static_cast<double>(m->stat.extent), half_diagonal, 1e-3});
+  impl->depth =
+      2.0 * std::max({static_cast<double>(impl->model->stat.extent), half_diagonal, 1e-3});
+  return std::unique_ptr<MujocoRenderer>(new MujocoRenderer(std::move(impl)));
+}
+
+std::unique_ptr<MujocoRenderer> MujocoRenderer::create(std::shared_ptr<const mujoco::Scene> scene,
+                                                       const Camera& camera, int width, int height,
+                                                       std::string* why) {
+  requireValid(camera);
+  if (width <= 0 || height <= 0) {
+    throw std::invalid_argument("a picture needs a positive size, got " + std::to_string(width) +
+                                " x " + std::to_string(height));
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->scene = std::move(scene);
+  impl->camera = camera;
+  if (!makeContext(*impl, width, height, why)) return nullptr;
   return std::unique_ptr<MujocoRenderer>(new MujocoRenderer(std::move(impl)));
 }
 
@@ -135,12 +193,11 @@ Image MujocoRenderer::render(const Picture& picture) {
   if (!r.gl->makeCurrent()) throw std::runtime_error("cannot make the OpenGL context current");
   const mjModel* m = r.model;
   const int per_pose = m->ngeom + m->nsite + 16;
-  r.reserve(per_pose * static_cast<int>(picture.poses.size() + 1) +
-            static_cast<int>(picture.trace.size()) + 16);
+  r.reserve(per_pose * static_cast<int>(picture.poses.size() + 1) + pictureGeomCount(picture) + 16);
 
   // The first pose brings the world with it; later ones add only what moves.
   r.pose(picture.poses.empty() ? std::vector<double>{} : picture.poses.front().q);
-  mjv_updateScene(m, r.data, &r.option, nullptr, &r.camera, mjCAT_ALL, &r.scn);
+  mjv_updateScene(m, r.data, &r.option, nullptr, &r.free_camera, mjCAT_ALL, &r.scn);
   if (!picture.poses.empty()) {
     for (int i = 0; i < r.scn.ngeom; ++i) {
       if (r.scn.geoms[i].category == mjCAT_DYNAMIC) {
@@ -157,51 +214,42 @@ Image MujocoRenderer::render(const Picture& picture) {
     }
   }
 
-  if (!picture.trace.empty()) {
-    const std::size_t split = std::min(picture.trace_done, picture.trace.size() - 1);
-    r.addTrace(picture.trace, 0, split + 1, 1.0);
-    r.addTrace(picture.trace, split, picture.trace.size(), style::kFadedOpacity);
-  }
-  if (picture.goal) {
-    const mjtNum pos[3] = {picture.goal->point[0], picture.goal->point[1], r.plane_z};
-    const double dot = style::kGoalDotPixels / r.view.pixels_per_metre;
-    if (mjvGeom* g = r.addGeom()) {
-      const mjtNum size[3] = {picture.goal->radius, picture.goal->radius, dot / 4};
-      initGeom(g, mjGEOM_CYLINDER, size, pos, style::kGoal, style::kGoalRegionAlpha);
-    }
-    if (mjvGeom* g = r.addGeom()) {
-      const mjtNum size[3] = {dot, dot, dot};
-      initGeom(g, mjGEOM_SPHERE, size, pos, style::kGoal, 1.0);
-    }
-  }
-
-  // Straight down from far above the view's centre, x to the right and y up; the frustum
-  // makes the plane z = plane_z exactly view.height / pixels_per_metre tall.
-  const double distance = kCameraDistance * r.depth;
   mjvGLCamera cam;
-  std::memset(&cam, 0, sizeof cam);
-  cam.pos[0] = static_cast<float>(r.view.center[0]);
-  cam.pos[1] = static_cast<float>(r.view.center[1]);
-  cam.pos[2] = static_cast<float>(r.plane_z + distance);
-  cam.forward[2] = -1.0f;
-  cam.up[1] = 1.0f;
-  cam.frustum_near = static_cast<float>(distance - r.depth);
-  cam.frustum_far = static_cast<float>(distance + r.depth);
-  cam.frustum_top = static_cast<float>(cam.frustum_near * r.view.halfHeight() / distance);
-  cam.frustum_bottom = -cam.frustum_top;
-  cam.frustum_center = 0.0f;
+  if (r.top) {
+    // In the plane of the arm, sized in pixels.
+    Picture flat = picture;
+    for (Point3& p : flat.trace) p[2] = r.plane_z;
+    if (flat.goal) flat.goal->point[2] = r.plane_z;
+    const double pixel = 1.0 / r.top->pixels_per_metre;
+    MarkerSizes sizes;
+    sizes.goal_dot_radius = style::kGoalDotPixels * pixel;
+    sizes.disc_thickness = sizes.goal_dot_radius / 4;
+    addPictureGeoms(flat, sizes, &r.scn);
+    cam = r.topCamera();
+  } else {
+    const double scale = r.sphere.radius;
+    MarkerSizes sizes;
+    sizes.bead_radius = style::kTraceBeadFraction * scale;
+    sizes.goal_dot_radius = style::kGoalDotFraction * scale;
+    sizes.disc_thickness = sizes.goal_dot_radius / 4;
+    addPictureGeoms(picture, sizes, &r.scn);
+    Sphere seen = r.sphere;
+    for (const Point3& p : picture.trace) seen = grow(seen, p, sizes.bead_radius);
+    if (picture.goal) seen = grow(seen, picture.goal->point, picture.goal->radius);
+    cam = r.perspectiveCamera(seen);
+  }
   r.scn.camera[0] = r.scn.camera[1] = cam;
 
-  const mjrRect viewport = {0, 0, r.view.width, r.view.height};
+  const mjrRect viewport = {0, 0, r.width, r.height};
   mjr_setBuffer(mjFB_OFFSCREEN, &r.context);
   mjr_render(viewport, &r.scn, &r.context);
-  std::vector<unsigned char> rgb(3 * static_cast<std::size_t>(r.view.width) * r.view.height);
+  std::vector<unsigned char> rgb(3 * static_cast<std::size_t>(r.width) * r.height);
   mjr_readPixels(rgb.data(), nullptr, viewport, &r.context);
   // OpenGL's rows run bottom to top.
-  Image image(r.view.width, r.view.height);
-  const std::size_t row = 3 * static_cast<std::size_t>(r.view.width);
-  for (int y = 0; y < r.view.height; ++y) {
-    std::memcpy(image.row(y), rgb.data() + (r.view.height - 1 - y) * row, row);
+  Image image(r.width, r.height);
+  const std::size_t row = 3 * static_cast<std::size_t>(r.width);
+  for (int y = 0; y < r.height; ++y) {
+    std::memcpy(image.row(y), rgb.data() + (r.height - 1 - y) * row, row);
   }
   return image;
 }

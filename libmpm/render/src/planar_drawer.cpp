@@ -17,10 +17,16 @@ std::vector<Layer> pictureLayers(PlanarGeometry& geometry, const View& view,
   if (!picture.trace.empty()) {
     const std::size_t split = std::min(picture.trace_done, picture.trace.size() - 1);
     const double half_width = 0.5 * style::kTraceWidthPixels * pixel;
-    const std::vector<Point> done(picture.trace.begin(), picture.trace.begin() + split + 1);
+    auto xy = [&](std::size_t begin, std::size_t end) {
+      std::vector<Point> points;
+      for (std::size_t i = begin; i < end; ++i)
+        points.push_back({picture.trace[i][0], picture.trace[i][1]});
+      return points;
+    };
+    const std::vector<Point> done = xy(0, split + 1);
     layers.push_back({1.0, {Primitive::polyline(done, half_width, style::kTrace)}});
     if (split + 1 < picture.trace.size()) {
-      const std::vector<Point> rest(picture.trace.begin() + split, picture.trace.end());
+      const std::vector<Point> rest = xy(split, picture.trace.size());
       layers.push_back(
           {style::kFadedOpacity, {Primitive::polyline(rest, half_width, style::kTrace)}});
     }
@@ -30,8 +36,8 @@ std::vector<Layer> pictureLayers(PlanarGeometry& geometry, const View& view,
     region.a = style::kGoalRegionAlpha;
     layers.push_back(
         {1.0,
-         {Primitive::disc(picture.goal->point, picture.goal->radius, region),
-          Primitive::disc(picture.goal->point, style::kGoalDotPixels * pixel, style::kGoal)}});
+         {Primitive::disc(picture.goal->xy(), picture.goal->radius, region),
+          Primitive::disc(picture.goal->xy(), style::kGoalDotPixels * pixel, style::kGoal)}});
   }
   for (const ArmPose& pose : picture.poses) {
     Layer layer{pose.opacity, {}};

@@ -1,7 +1,8 @@
 #pragma once
 // What a picture of a scene shows besides the scene itself: the arm in one or more poses, the
-// end effector's trace along a plan, and an xy task's goal. Both renderers draw a Picture
-// the same way, with the same colours.
+// end effector's trace along a plan, and the goal: a point with a tolerance disc (an xy
+// goal) or sphere (a 3D position goal). Both renderers draw a Picture the same way, with the
+// same colours; the 2D drawer and the top view drop the z of the trace and the goal.
 
 #include <cstddef>
 #include <limits>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mpm/render/camera.h"
 #include "mpm/render/drawing.h"
 #include "mpm/render/image.h"
 #include "mpm/render/view.h"
@@ -21,13 +23,20 @@ struct ArmPose {
 };
 
 struct GoalMarker {
-  Point point{0.0, 0.0};
-  double radius = 0.0;  ///< the goal tolerance: the disc the end effector must reach
+  enum class Shape {
+    kDisc,    ///< an xy goal: a disc in the horizontal plane through `point`
+    kSphere,  ///< a position goal: a ball about `point`
+  };
+  Point3 point{0.0, 0.0, 0.0};
+  double radius = 0.0;  ///< the goal tolerance; 0: only the point (a configuration goal's)
+  Shape shape = Shape::kDisc;
+
+  Point xy() const { return {point[0], point[1]}; }
 };
 
 struct Picture {
   std::vector<ArmPose> poses;  ///< painted in order, over everything else
-  std::vector<Point> trace;    ///< end-effector positions along a plan, world xy
+  std::vector<Point3> trace;   ///< end-effector positions along a plan, world frame
   /// Trace points after this index are drawn faded: the part of the plan an animation has
   /// not reached yet.
   std::size_t trace_done = std::numeric_limits<std::size_t>::max();
@@ -42,6 +51,9 @@ constexpr double kTraceWidthPixels = 2.5;
 constexpr Rgba kGoal{0.15, 0.65, 0.25, 1.0};
 constexpr double kGoalRegionAlpha = 0.35;
 constexpr double kGoalDotPixels = 4.0;  ///< radius of the dot at the goal point
+/// In a perspective view, sizes are fractions of the scene sphere's radius.
+constexpr double kTraceBeadFraction = 0.006;  ///< a bead at each state of the trace
+constexpr double kGoalDotFraction = 0.012;
 }  // namespace style
 
 /// Draws pictures of one scene in one view.
