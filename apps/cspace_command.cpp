@@ -1,6 +1,7 @@
 // mpm cspace: the configuration space of two joints as an image, with the elementary
 // solutions of a task set (the source paper's Table 1 measure) and planned paths over it.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "mpm/lattice/lattice.h"
 #include "mpm/mujoco/collision_checker.h"
 #include "mpm/render/cspace.h"
+#include "mpm/render/cspace_figure.h"
 #include "mpm/render/elementary_solution.h"
 #include "mpm/render/png_codec.h"
 #include "mpm/tasks/task_set.h"
@@ -28,10 +30,12 @@ const char kUsage[] =
     "usage: mpm cspace [scene options] [--units U] [--checks-per-step C] [--tasks FILE]\n"
     "                  [--path PLAN.json | --paths DIR] [--joints i,j] [--slice q1,q2,...]\n"
     "                  [--cell P] --out F.png\n"
-    "Draws the configuration space of two joints: one cell per lattice configuration, the\n"
-    "first joint across, the second down (smallest value at the top), free cells light and\n"
-    "colliding ones dark; a wrapping joint spans two periods, [-2 pi, 2 pi), with lines at\n"
-    "+-pi. Over it: each cfg task's elementary solution (joint 1 turned to its goal the short\n"
+    "Draws the configuration space of two joints (for a longer arm, a slice: the others\n"
+    "held at --slice): one cell per lattice configuration, the first joint across, the second\n"
+    "down (smallest value at the top), free cells light and colliding ones dark, framed, with\n"
+    "the joints' names, ticks every pi/2 and a title saying which joints and where the others\n"
+    "are; a wrapping joint spans two periods, [-2 pi, 2 pi), with lines at +-pi.\n"
+    "Over it: each cfg task's elementary solution (joint 1 turned to its goal the short\n"
     "way, then joint 2, ...) green when free and orange when it collides, and planned paths\n"
     "in blue. With --tasks, prints the share of tasks whose elementary solution collides.\n\n"
     "  --units U          lattice steps per turn (default: the task set's, else 256)\n"
@@ -54,6 +58,44 @@ std::pair<std::size_t, std::size_t> jointsOption(const cli::Arguments& args, std
   }
   if (j[0] == j[1]) throw cli::UsageError("--joints: the two joints must differ");
   return {static_cast<std::size_t>(j[0]) - 1, static_cast<std::size_t>(j[1]) - 1};
+}
+
+// "joint 2 elbow"; "joint 2" when the name says no more ("", "joint2", "joint_2").
+std::string jointName(const mujoco::Scene& scene, std::size_t joint) {
+  const std::string number = std::to_string(joint + 1);
+  const std::string& name = scene.joints()[joint].name;
+  std::string plain;
+  for (char c : name) {
+    if (c != '_' && c != ' ' && c != '-') plain += static_cast<char>(std::tolower(c));
+  }
+  if (plain.empty() || plain == "joint" + number) return "joint " + number;
+  return "joint " + number + " " + name;
+}
+
+// What the figure says: which two joints, and where a slice holds the others.
+render::CspaceLabels figureLabels(const mujoco::Scene& scene, const Lattice& lattice,
+                                  const LatticeConfig& through, std::size_t across,
+                                  std::size_t down) {
+  const std::size_t dof = scene.dof();
+  render::CspaceLabels labels;
+  labels.across = jointName(scene, across) + " (rad)";
+  labels.down = jointName(scene, down) + " (rad)";
+  if (dof == 2) {
+    labels.title.push_back("configuration space of the 2-joint arm");
+    return labels;
+  }
+  labels.title.push_back("a 2-joint slice of the " + std::to_string(dof) +
+                         "-joint arm's configuration space");
+  std::string others;
+  for (std::size_t i = 0; i < dof; ++i) {
+    if (i == across || i == down) continue;
+    char value[32];
+    std::snprintf(value, sizeof value, "%.3f", lattice.toRadians(i, through[i]));
+    others +=
+        (others.empty() ? "other joints held at: " : ", ") + jointName(scene, i) + " = " + value;
+  }
+  labels.title.push_back(others + " rad");
+  return labels;
 }
 
 std::string percent(std::size_t part, std::size_t whole) {
@@ -189,11 +231,14 @@ int runCspace(const std::vector<std::string>& argv) {
     }
   }
 
-  const render::Image image = render::drawCspace(slice, paths, cell);
+  const render::Image image = render::drawCspaceFigure(
+      slice, paths, cell, figureLabels(*scene, lattice, through, across, down));
   cli::writeFileAtomically(out, render::encodePng(image));
   std::cout << "wrote " << out << " (" << image.width() << " x " << image.height() << ", " << cell
-            << " px a configuration): joint " << across + 1 << " across " << range(lattice, across)
-            << ", joint " << down + 1 << " down " << range(lattice, down) << "\n"
+            << " px a configuration, the cells from pixel (" << render::cspace_style::kMarginLeft
+            << ", " << render::cspace_style::kMarginTop << ")): joint " << across + 1 << " across "
+            << range(lattice, across) << ", joint " << down + 1 << " down " << range(lattice, down)
+            << "\n"
             << slice.collidingCount() << " of " << slice.size() << " configurations collide ("
             << percent(slice.collidingCount(), slice.size()) << ")\n";
   if (tasks) {

@@ -10,6 +10,7 @@ add_library(mpm_render STATIC
   src/bitmap_font.cpp
   src/camera.cpp
   src/cspace.cpp
+  src/cspace_figure.cpp
   src/drawing.cpp
   src/egl_context.cpp
   src/elementary_solution.cpp

@@ -9,9 +9,12 @@
 #include <sstream>
 
 #include "mpm/mujoco/collision_checker.h"
+#include "mpm/render/bitmap_font.h"
 #include "mpm/render/cspace.h"
+#include "mpm/render/cspace_figure.h"
 #include "mpm/render/png_codec.h"
 #include "run_command.h"
+#include "yaw_pitch_arm.h"
 
 namespace mpm::test {
 namespace {
@@ -19,6 +22,19 @@ namespace {
 // Two unit links; a ball on the stretched arm's line at (1.5, 0): q = (0, 0) collides,
 // q = (pi/2, 0) does not.
 const char kObstacles[] = "<geom name=\"ball\" type=\"sphere\" size=\"0.2\" pos=\"1.5 0 0\"/>";
+
+// The figure's cells start after its margins.
+constexpr int kLeft = render::cspace_style::kMarginLeft;
+constexpr int kTop = render::cspace_style::kMarginTop;
+
+// Pixels in [x0, x1) x [y0, y1) of the labels' ink.
+int inkIn(const render::Image& image, int x0, int y0, int x1, int y1) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) n += image.at(x, y) == render::cspace_style::kInk;
+  }
+  return n;
+}
 
 class CspaceCommand : public SceneFileTest {
  protected:
@@ -33,10 +49,12 @@ TEST_F(CspaceCommand, KnownConfigurationsInTheirColours) {
             std::string::npos)
       << r.out;
   const render::Image image = render::decodePng(slurp(png), png);
-  ASSERT_EQ(image.width(), 2 * 16 * 3);
-  ASSERT_EQ(image.height(), 17 * 3);
+  ASSERT_GE(image.width(), kLeft + 2 * 16 * 3 + render::cspace_style::kMarginRight);
+  ASSERT_EQ(image.height(), kTop + 17 * 3 + render::cspace_style::kMarginBottom);
   // Cell (a, d): joint 1 from -16 (-2 pi) across, joint 2 from -8 (-pi) down.
-  auto cell = [&](int a, int d) { return image.at((a + 16) * 3 + 1, (d + 8) * 3 + 1); };
+  auto cell = [&](int a, int d) {
+    return image.at(kLeft + (a + 16) * 3 + 1, kTop + (d + 8) * 3 + 1);
+  };
   EXPECT_EQ(cell(0, 0), render::cspace_style::kColliding);
   EXPECT_EQ(cell(-16, 0), render::cspace_style::kColliding);  // the same, a period back
   EXPECT_EQ(cell(4, 0), render::cspace_style::kFree);
@@ -102,7 +120,7 @@ TEST_F(CspaceCommand, TableOneShareIsTheDirectCount) {
 
   // The colliding solutions are drawn orange, the free ones green.
   const render::Image image = render::decodePng(slurp(png), png);
-  auto cell = [&](int a, int d) { return image.at((a + 256) * 2, (d + 128) * 2); };
+  auto cell = [&](int a, int d) { return image.at(kLeft + (a + 256) * 2, kTop + (d + 128) * 2); };
   EXPECT_EQ(cell(0, 0), render::cspace_style::kElementaryColliding);
   EXPECT_EQ(cell(-128, 0), render::cspace_style::kElementaryFree);
   EXPECT_EQ(cell(64, 32), render::cspace_style::kElementaryFree);
@@ -121,11 +139,87 @@ TEST_F(CspaceCommand, PlansAreDrawnAndCheckedAgainstTheLattice) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("plans: 1 of 1 drawn"), std::string::npos) << r.out;
   const render::Image image = render::decodePng(slurp(png), png);
-  EXPECT_EQ(image.at((4 + 16) * 2, (0 + 8) * 2), render::cspace_style::kPlan);  // the start
+  EXPECT_EQ(image.at(kLeft + (4 + 16) * 2, kTop + (0 + 8) * 2),
+            render::cspace_style::kPlan);  // the start
   r = runMpm("cspace --scene " + scene_ + " --units 32 --path " + plan + " --out " + png);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("was planned at 16 units per turn, the picture is at 32"), std::string::npos)
       << r.err;
+}
+
+TEST_F(CspaceCommand, AxesHaveTicksNamesAndATitle) {
+  const std::string png = file("axes.png");
+  const auto r = runMpm("cspace --scene " + scene_ + " --units 64 --cell 3 --out " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("the cells from pixel (" + std::to_string(kLeft) + ", " +
+                       std::to_string(kTop) + ")"),
+            std::string::npos)
+      << r.out;
+  const render::Image image = render::decodePng(slurp(png), png);
+  const int gw = 2 * 64 * 3, gh = 65 * 3;  // joint 1 wraps: two periods; joint 2 [-pi, pi]
+  const int bottom = kTop + gh + 1;        // the frame's lower edge
+  // A frame round the cells.
+  EXPECT_EQ(image.at(kLeft - 1, kTop + gh / 2), render::cspace_style::kInk);
+  EXPECT_EQ(image.at(kLeft + gw / 2, kTop - 1), render::cspace_style::kInk);
+  // Joint 1's ticks every pi/2 (16 lattice values, 48 pixels), -2 pi to 3 pi/2, each a
+  // label under it; nothing between two ticks right under the frame.
+  for (int k = -4; k <= 3; ++k) {
+    const int x = kLeft + (16 * k + 64) * 3 + 1;
+    EXPECT_EQ(image.at(x, bottom + 1), render::cspace_style::kInk) << k;
+    EXPECT_GT(inkIn(image, x - 12, bottom + 6, x + 13, bottom + 15), 0) << k;
+    EXPECT_EQ(inkIn(image, x + 8, bottom, x + 24, bottom + 4), 0) << k;
+  }
+  // Joint 2's ticks and labels in the left margin, the names under and beside the cells,
+  // the title above.
+  EXPECT_GT(inkIn(image, 14, kTop, kLeft - 6, kTop + gh), 0);
+  EXPECT_GT(inkIn(image, kLeft, bottom + 16, kLeft + gw, image.height()), 0);
+  EXPECT_GT(inkIn(image, 0, kTop, 12, kTop + gh), 0);
+  EXPECT_GT(inkIn(image, 0, 0, image.width(), kTop - 2), 0);
+  // The cells themselves hold no ink.
+  EXPECT_EQ(inkIn(image, kLeft, kTop, kLeft + gw, kTop + gh), 0);
+}
+
+// Text drawn alone, to compare with the figure's pixels.
+render::Image textAlone(int width, const std::string& text) {
+  render::Image image(width, render::font::kGlyphHeight, render::cspace_style::kFree);
+  render::font::drawText(image, 0, 0, text, render::cspace_style::kInk);
+  return image;
+}
+
+bool sameRegion(const render::Image& image, int x, int y, const render::Image& text) {
+  for (int v = 0; v < text.height(); ++v) {
+    for (int u = 0; u < text.width(); ++u) {
+      if (image.at(x + u, y + v) != text.at(u, v)) return false;
+    }
+  }
+  return true;
+}
+
+TEST_F(CspaceCommand, ASliceOfALongerArmSaysWhereTheOtherJointsAre) {
+  const std::string scene = file("spatial.xml");
+  std::ofstream(scene) << yawPitchPitchArm("");
+  const std::string png = file("slice.png");
+  const auto r = runMpm("cspace --scene " + scene +
+                        " --units 64 --joints 2,3 --slice 0.5890486225480862,0,0 --out " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const render::Image image = render::decodePng(slurp(png), png);
+  // The title lines, pixel for pixel (6 lattice units of 2 pi / 64 are 0.589 rad).
+  const int w = image.width() - 4;
+  EXPECT_TRUE(sameRegion(image, 4, 4,
+                         textAlone(w, "a 2-joint slice of the 3-joint arm's configuration space")));
+  EXPECT_TRUE(
+      sameRegion(image, 4, 14, textAlone(w, "other joints held at: joint 1 yaw = 0.589 rad")));
+  EXPECT_FALSE(
+      sameRegion(image, 4, 14, textAlone(w, "other joints held at: joint 1 yaw = 0.000 rad")));
+  // The across axis's name, centred under the cells.
+  const std::string name = "joint 2 shoulder (rad)";
+  const int gw = (2 * 16 + 1) * 2;  // the shoulder's [-pi/2, pi/2]: 33 values
+  const int x = kLeft + (gw - render::font::textWidth(name)) / 2;
+  int found = 0;
+  for (int row = kTop; row + render::font::kGlyphHeight <= image.height(); ++row) {
+    found += sameRegion(image, x, row, textAlone(render::font::textWidth(name), name));
+  }
+  EXPECT_EQ(found, 1);
 }
 
 TEST_F(CspaceCommand, BadInputFailsClearly) {

@@ -1,6 +1,7 @@
 add_executable(render_tests
   bitmap_font_test.cpp
   camera_test.cpp
+  cspace_figure_test.cpp
   cspace_test.cpp
   drawing_test.cpp
   elementary_solution_test.cpp
