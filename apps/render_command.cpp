@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli/arguments.h"
 #include "cli/exit_codes.h"
@@ -102,6 +103,16 @@ render::Camera cameraOption(const cli::Arguments& args, const mujoco::Scene& sce
     camera.lookat = {v[0], v[1], v[2]};
   }
   return camera;
+}
+
+// "perspective: azimuth 135 elevation -30 distance 2.5 lookat 0,0,0.3": the options that
+// give the same picture again.
+std::string describe(const render::Camera& c) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "perspective: azimuth " << c.azimuth << " elevation " << c.elevation << " distance "
+    << c.distance << " lookat " << c.lookat[0] << "," << c.lookat[1] << "," << c.lookat[2];
+  return s.str();
 }
 
 // What the plan's goal looks like: an xy goal's disc at the height of the end effector at
@@ -232,12 +243,13 @@ int runRender(const std::vector<std::string>& argv) {
                             !render::isPlanarArm(*scene));
 
   std::unique_ptr<render::PictureRenderer> renderer;
-  std::string note;
+  std::string note, seen;
   if (format != Format::kSvg && renderer_name != "2d") {
     std::string why;
     if (perspective) {
       const render::Camera camera = cameraOption(args, *scene, picture.goal, width, height);
       renderer = render::MujocoRenderer::create(scene, camera, width, height, &why);
+      if (renderer) seen = ", " + describe(camera);
     } else {
       renderer = render::MujocoRenderer::create(scene, view, &why);
     }
@@ -282,7 +294,7 @@ int runRender(const std::vector<std::string>& argv) {
     if (steps.size() > 1) what += ", one every " + std::to_string(k) + " steps";
   }
   cli::writeFileAtomically(out, bytes);
-  std::cout << "wrote " << out << " (" << what << ") with the "
+  std::cout << "wrote " << out << " (" << what << seen << ") with the "
             << (format == Format::kSvg ? std::string("2d") : renderer->name()) << " renderer"
             << note << "\n";
   return cli::kExitSolved;
