@@ -34,6 +34,26 @@ class RenderCommand : public SceneFileTest {
     render::PlanarGeometry g(mujoco::Scene::load(mujoco::SceneSource::fromFile(scene_)));
     return render::fitView(g.bounds(), w, h);
   }
+  // `mpm render` on `scene` where GLVND finds no EGL vendor library, so no context can be
+  // made: with the defaults (which must fall back to the 2D drawer) and with `demanding`
+  // options that need MuJoCo's renderer (which must fail without writing).
+  void expectFallbackWithoutOpenGl(const std::string& scene, const std::string& demanding,
+                                   const std::string& fallback_note, const std::string& refusal) {
+    setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent.json", 1);
+    const std::string png = out("fallback.png");
+    const auto r = runMpm("render --scene " + scene + " --width 64 --height 64 --out " + png);
+    const std::string refused_png = out("none.png");
+    const auto m = runMpm("render --scene " + scene + " " + demanding + " --out " + refused_png);
+    unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("with the 2d renderer (MuJoCo's renderer is unavailable"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find(fallback_note), std::string::npos) << r.out;
+    EXPECT_EQ(m.exit_code, 1);
+    EXPECT_NE(m.err.find(refusal), std::string::npos) << m.err;
+    EXPECT_FALSE(std::filesystem::exists(refused_png));
+  }
   static render::Rgb pixelAt(const render::Image& image, const render::View& v, render::Point p) {
     const render::Point q = v.toPixel(p);
     return image.at(static_cast<int>(q[0]), static_cast<int>(q[1]));
@@ -85,19 +105,8 @@ TEST_F(RenderCommand, MujocoPngWhereAnOpenGlContextCanBeMade) {
 }
 
 TEST_F(RenderCommand, WithoutOpenGlTheTwoDimensionalDrawerStepsIn) {
-  // GLVND finds no EGL vendor library: no context can be made.
-  setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent.json", 1);
-  const std::string png = out("fallback.png");
-  const auto r = runMpm("render --scene " + scene_ + " --width 64 --height 64 --out " + png);
-  const std::string mujoco_png = out("none.png");
-  const auto m = runMpm("render --scene " + scene_ + " --renderer mujoco --out " + mujoco_png);
-  unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("with the 2d renderer (MuJoCo's renderer is unavailable"), std::string::npos)
-      << r.out;
-  EXPECT_EQ(m.exit_code, 1);
-  EXPECT_NE(m.err.find("--renderer mujoco: no OpenGL context"), std::string::npos) << m.err;
-  EXPECT_FALSE(std::filesystem::exists(mujoco_png));
+  expectFallbackWithoutOpenGl(scene_, "--renderer mujoco", ")",
+                              "--renderer mujoco: no OpenGL context");
 }
 
 TEST_F(RenderCommand, GifHasOneFramePerRenderedStep) {
@@ -304,19 +313,8 @@ TEST_F(RenderSpatial, PlanGifInPerspective) {
 }
 
 TEST_F(RenderSpatial, WithoutOpenGlTheDefaultFallsBackToTheTopView) {
-  setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent.json", 1);
-  const std::string png = out("fallback.png");
-  const auto r = runMpm("render --scene " + spatial_ + " --width 64 --height 64 --out " + png);
-  const std::string asked = out("asked.png");
-  const auto a = runMpm("render --scene " + spatial_ + " --azimuth 10 --out " + asked);
-  unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("with the 2d renderer (MuJoCo's renderer is unavailable"), std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("; the top view)"), std::string::npos) << r.out;
-  EXPECT_EQ(a.exit_code, 1);
-  EXPECT_NE(a.err.find("the perspective view: no OpenGL context"), std::string::npos) << a.err;
-  EXPECT_FALSE(std::filesystem::exists(asked));
+  expectFallbackWithoutOpenGl(spatial_, "--azimuth 10", "; the top view)",
+                              "the perspective view: no OpenGL context");
 }
 
 TEST_F(RenderSpatial, BadCameraOptionsAreNamed) {
