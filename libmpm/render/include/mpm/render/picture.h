@@ -53,7 +53,7 @@ constexpr double kGoalRegionAlpha = 0.35;
 constexpr double kGoalDotPixels = 4.0;  ///< radius of the dot at the goal point
 /// In a perspective view, sizes are fractions of the scene sphere's radius.
 constexpr double kTraceBeadFraction = 0.006;  ///< a bead at each state of the trace
-constexpr double kGoalDotFraction = 0.02;
+constexpr double kGoalDotFraction = 0.035;
 }  // namespace style
 
 /// Draws pictures of one scene in one view.
