@@ -76,6 +76,27 @@ TEST_F(PictureGeomsTest, TraceBeadsSitAtTheSitePositionsOfThePlanStates) {
   mj_deleteData(d);
 }
 
+TEST_F(PictureGeomsTest, LongTracesGetEvenlySpacedBeads) {
+  EXPECT_EQ(beadStride(kMaxBeads), 1u);
+  EXPECT_EQ(beadStride(kMaxBeads + 1), 2u);
+  Picture picture;
+  const int n = 2 * static_cast<int>(kMaxBeads) + 5;  // stride 3
+  for (int i = 0; i < n; ++i) picture.trace.push_back({0.01 * i, 0.02 * i, 0.3});
+  MarkerSizes sizes;
+  sizes.bead_radius = 0.01;
+  const int added = addPictureGeoms(picture, sizes, &scn_);
+  const int beads = added - (n - 1);
+  ASSERT_EQ(beads, (n + 2) / 3 + 1);  // points 0, 3, ..., 99 and the last, 100
+  ASSERT_LE(added, pictureGeomCount(picture));
+  for (int b = 0; b < beads; ++b) {
+    const int point = b + 1 < beads ? 3 * b : n - 1;
+    const mjvGeom& bead = scn_.geoms[n - 1 + b];
+    EXPECT_EQ(bead.type, mjGEOM_SPHERE);
+    EXPECT_FLOAT_EQ(bead.pos[0], static_cast<float>(0.01 * point)) << b;
+    EXPECT_FLOAT_EQ(bead.pos[1], static_cast<float>(0.02 * point)) << b;
+  }
+}
+
 TEST_F(PictureGeomsTest, GoalsAreADotAndTheirToleranceRegion) {
   Picture picture;
   picture.goal = GoalMarker{{0.4, -0.3, 0.7}, 0.05, GoalMarker::Shape::kSphere};

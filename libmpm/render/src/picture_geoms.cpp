@@ -38,6 +38,10 @@ void addLines(const std::vector<Point3>& trace, std::size_t begin, std::size_t e
 
 }  // namespace
 
+std::size_t beadStride(std::size_t points) {
+  return std::max<std::size_t>(1, (points + kMaxBeads - 1) / kMaxBeads);
+}
+
 int pictureGeomCount(const Picture& picture) {
   return 2 * static_cast<int>(picture.trace.size()) + 2;
 }
@@ -52,7 +56,9 @@ int addPictureGeoms(const Picture& picture, const MarkerSizes& sizes, mjvScene* 
     addLines(trace, split, trace.size(), sizes.line_pixels, style::kFadedOpacity, scene);
     if (sizes.bead_radius > 0.0) {
       const mjtNum size[3] = {sizes.bead_radius, sizes.bead_radius, sizes.bead_radius};
+      const std::size_t stride = beadStride(trace.size());
       for (std::size_t i = 0; i < trace.size(); ++i) {
+        if (i % stride != 0 && i + 1 != trace.size()) continue;
         addGeom(scene, mjGEOM_SPHERE, size, trace[i], style::kTrace,
                 i <= split ? 1.0 : style::kFadedOpacity);
       }
