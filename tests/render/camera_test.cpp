@@ -133,9 +133,23 @@ TEST_F(CameraTest, SceneSphereHoldsTheMapAndTheReach) {
   EXPECT_LT(s.radius, 3.0);
 }
 
+// Two links turning about `axis`, written in a body frame turned by `euler` (degrees).
+std::shared_ptr<const Scene> twoLinks(const std::string& euler, const std::string& axis) {
+  const std::string joint = "<joint type=\"hinge\" axis=\"" + axis + "\" limited=\"false\"/>";
+  const std::string link = "<geom type=\"capsule\" size=\"0.05\" fromto=\"0 0 0 0 0 1\"/>";
+  return Scene::load(SceneSource::fromString(
+      "<mujoco><compiler angle=\"degree\"/><worldbody><body pos=\"0 0 0.1\" euler=\"" + euler +
+      "\">" + joint + link + "<body pos=\"0 0 1\">" + joint + link +
+      "<site name=\"ee\" pos=\"0 0 1\"/></body></body></worldbody></mujoco>"));
+}
+
 TEST_F(CameraTest, PlanarArmsAreTold) {
   EXPECT_FALSE(isPlanarArm(*spatialScene()));
   EXPECT_TRUE(isPlanarArm(*Scene::load(SceneSource::fromString(test::planarArm(2, 1.0, "")))));
+  // Axes along world z written in turned frames (as robots/arm2_cylinder_rotated.xml does):
+  // planar; an arm in a vertical plane: not.
+  EXPECT_TRUE(isPlanarArm(*twoLinks("0 90 0", "-1 0 0")));
+  EXPECT_FALSE(isPlanarArm(*twoLinks("0 0 0", "1 0 0")));
 }
 
 TEST_F(CameraTest, BadCamerasAreRefusedByName) {
