@@ -29,6 +29,18 @@ INSTANTIATE_TEST_SUITE_P(
                  {"scene '{dir}/ball.xml': joint 'joint2' is a ball joint"}},
         BadInput{"free_body", "plan --scene {dir}/free_body.xml" + std::string(kTask), 1,
                  {"joint 'crate_joint' is a free joint (body 'crate' is free-floating)"}},
+        BadInput{"tendon", "plan --scene {dir}/tendon.xml" + std::string(kTask), 1,
+                 {"scene '{dir}/tendon.xml': tendon 'coupler' couples joint 'joint1', joint "
+                  "'joint2'"}},
+        BadInput{"equality", "plan --scene {dir}/equality.xml" + std::string(kTask), 1,
+                 {"scene '{dir}/equality.xml': equality constraint 'mimic' ties joint "
+                  "'joint2' to joint 'joint1'"}},
+        BadInput{"eight_hinges", "cspace --scene {dir}/eight_hinges.xml --out {out}.png", 1,
+                 {"scene '{dir}/eight_hinges.xml': joint 'joint8' is hinge 8 of 8",
+                  "up to 7 joints"}},
+        BadInput{"spatial_ball_joint",
+                 "plan --scene {dir}/ur5e_ball.xml --start 0,0,0,0,0,0 --goal 0.1,0,0,0,0,0", 1,
+                 {"scene '{dir}/ur5e_ball.xml': joint 'wrist_2' is a ball joint"}},
         BadInput{"no_site", "plan --scene {dir}/no_site.xml" + std::string(kTask), 1,
                  {"scene '{dir}/no_site.xml': cannot tell the end-effector site",
                   "the model has no sites"}},

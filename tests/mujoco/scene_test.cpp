@@ -128,6 +128,34 @@ TEST_F(SceneTest, RejectsWhatIsNotAnArm) {
   EXPECT_TRUE(contains(errorOf(SceneSource::fromString(two_arms)), "one chain"));
 }
 
+// What couples joints or makes the chain too long for the lattice's key is refused, the
+// element and what it couples named.
+TEST_F(SceneTest, RejectsTendonsEqualitiesAndTooManyJoints) {
+  const std::string arm = planarArm(3, 0.5, "");
+  auto with = [&](const std::string& element) {
+    std::string xml = arm;
+    return xml.insert(xml.rfind("</mujoco>"), element);
+  };
+  const std::string tendon = errorOf(SceneSource::fromString(
+      with("<tendon><fixed name=\"coupler\"><joint joint=\"joint2\" coef=\"1\"/>"
+           "<joint joint=\"joint3\" coef=\"-1\"/></fixed></tendon>")));
+  EXPECT_TRUE(
+      contains(tendon, "inline MJCF: tendon 'coupler' couples joint 'joint2', joint 'joint3'"));
+  const std::string joint_equality = errorOf(SceneSource::fromString(
+      with("<equality><joint name=\"mimic\" joint1=\"joint3\" joint2=\"joint2\"/></equality>")));
+  EXPECT_TRUE(contains(joint_equality,
+                       "equality constraint 'mimic' ties joint 'joint3' to joint 'joint2'"));
+  const std::string weld =
+      errorOf(SceneSource::fromString(with("<equality><weld body1=\"link3\"/></equality>")));
+  EXPECT_TRUE(contains(weld, "equality constraint '0' ties body 'link3' to body 'world'"));
+
+  // Eight hinges: the eighth is named. Seven load.
+  const std::string seven = planarArm(static_cast<int>(Scene::kMaxJoints), 0.25, "");
+  EXPECT_EQ(Scene::load(SceneSource::fromString(seven))->dof(), Scene::kMaxJoints);
+  const std::string eight = errorOf(SceneSource::fromString(planarArm(8, 0.25, "")));
+  EXPECT_TRUE(contains(eight, "joint 'joint8' is hinge 8 of 8; mpm plans for up to 7 joints"));
+}
+
 TEST_F(SceneTest, BadFilesNameTheFile) {
   const std::string missing = (dir_ / "nope.xml").string();
   std::string m = errorOf(SceneSource::fromFile(missing));

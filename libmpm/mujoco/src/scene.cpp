@@ -93,6 +93,42 @@ std::string trimmed(const char* s) {
   return out;
 }
 
+// Tendons and equality constraints couple joints (or bodies) that the planner moves
+// independently, so a model with them is not an arm it can plan for. The message names
+// what is coupled, so that the user knows which element to remove.
+std::string tendonProblem(const mjModel* m) {
+  for (int t = 0; t < m->ntendon; ++t) {
+    std::string joints;
+    for (int w = m->tendon_adr[t]; w < m->tendon_adr[t] + m->tendon_num[t]; ++w) {
+      if (m->wrap_type[w] != mjWRAP_JOINT) continue;
+      joints += (joints.empty() ? " joint '" : ", joint '") +
+                name(m, mjOBJ_JOINT, m->wrap_objid[w]) + "'";
+    }
+    std::string tname = name(m, mjOBJ_TENDON, t);
+    return "tendon '" + (tname.empty() ? std::to_string(t) : tname) + "'" +
+           (joints.empty() ? std::string() : " couples" + joints) +
+           "; mpm plans for chains of independent hinge joints, without tendons";
+  }
+  return {};
+}
+
+std::string equalityProblem(const mjModel* m) {
+  for (int e = 0; e < m->neq; ++e) {
+    const mjtObj object = m->eq_type[e] == mjEQ_JOINT    ? mjOBJ_JOINT
+                          : m->eq_type[e] == mjEQ_TENDON ? mjOBJ_TENDON
+                                                         : mjOBJ_BODY;
+    const char* kind = object == mjOBJ_JOINT ? "joint" : object == mjOBJ_TENDON ? "tendon" : "body";
+    std::string what = " " + std::string(kind) + " '" + name(m, object, m->eq_obj1id[e]) + "'";
+    if (m->eq_obj2id[e] >= 0) {
+      what += " to " + std::string(kind) + " '" + name(m, object, m->eq_obj2id[e]) + "'";
+    }
+    std::string ename = name(m, mjOBJ_EQUALITY, e);
+    return "equality constraint '" + (ename.empty() ? std::to_string(e) : ename) + "' ties" + what +
+           "; mpm plans for chains of independent hinge joints, without equalities";
+  }
+  return {};
+}
+
 bool isAncestorOrSelf(const mjModel* m, int ancestor, int body) {
   for (int b = body; b > 0; b = m->body_parentid[b]) {
     if (b == ancestor) return true;
@@ -154,6 +190,9 @@ void Scene::findArm() {
   const mjModel* m = model_;
   const std::string where = source_.describe();
   if (m->njnt == 0) throw SceneError(where + ": the model has no hinge joints");
+  for (const std::string& problem : {tendonProblem(m), equalityProblem(m)}) {
+    if (!problem.empty()) throw SceneError(where + ": " + problem);
+  }
   for (int j = 0; j < m->njnt; ++j) {
     const int type = m->jnt_type[j];
     const std::string jname = name(m, mjOBJ_JOINT, j);
@@ -167,6 +206,11 @@ void Scene::findArm() {
     if (j > 0 && !isAncestorOrSelf(m, m->jnt_bodyid[j - 1], m->jnt_bodyid[j])) {
       throw SceneError(where + ": joint '" + jname +
                        "' is not below the previous joint: the hinges must form one chain");
+    }
+    if (static_cast<std::size_t>(j) >= kMaxJoints) {
+      throw SceneError(where + ": joint '" + jname + "' is hinge " + std::to_string(j + 1) +
+                       " of " + std::to_string(m->njnt) + "; mpm plans for up to " +
+                       std::to_string(kMaxJoints) + " joints (the lattice's 64-bit state key)");
     }
     ArmJoint joint;
     joint.name = jname;

@@ -51,6 +51,12 @@ struct ArmJoint {
 
 class Scene {
  public:
+  /// The most joints an arm may have: seven joints of a full turn at
+  /// Lattice::kDefaultUnits and the previous action fill 60 bits of the lattice's 64-bit
+  /// state key; eight would need 69. (Wider ranges or finer lattices may fit fewer: the
+  /// lattice checks its own key.)
+  static constexpr std::size_t kMaxJoints = 7;
+
   /// Throws SceneError with a message naming the file and the problem.
   static std::shared_ptr<const Scene> load(const SceneSource& source);
   ~Scene();
