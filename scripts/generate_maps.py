@@ -456,9 +456,15 @@ def main():
                 sys.stdout.flush()
         return 0
 
+    return write_files(all_files(), args.out, args.check)
+
+
+def write_files(files, out, check):
+    """Writes {relative path: text} under out, or with check only reports stale files
+    (exit status 1 if there are any)."""
     stale = []
-    for rel, text in all_files().items():
-        path = os.path.join(args.out, rel)
+    for rel, text in files.items():
+        path = os.path.join(out, rel)
         data = text.encode("utf-8")
         try:
             with open(path, "rb") as f:
@@ -468,18 +474,17 @@ def main():
         if current == data:
             continue
         stale.append(rel)
-        if not args.check:
+        if not check:
             os.makedirs(os.path.dirname(path), exist_ok=True)
             with open(path, "wb") as f:  # binary: "\n" line ends on every platform
                 f.write(data)
-    if args.check:
+    if check:
         for rel in stale:
             print("out of date: %s" % rel, file=sys.stderr)
         return 1 if stale else 0
     for rel in stale:
         print("wrote %s" % rel)
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())

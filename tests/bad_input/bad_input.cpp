@@ -1,6 +1,9 @@
 // The fixture files of the bad-input suite, and its one test, which every case file
 // instantiates with its cases.
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "bad_input.h"
@@ -54,6 +57,21 @@ void BadInputFiles::writeAll() {
         replaced(arm, "</worldbody>",
                  R"(<body name="crate" pos="1.5 1.5 0.1"><freejoint name="crate_joint"/>)"
                  R"(<geom type="box" size="0.1 0.1 0.1"/></body></worldbody>)"));
+  write("tendon.xml", replaced(arm, "</mujoco>",
+                               R"(<tendon><fixed name="coupler"><joint joint="joint1" coef="1"/>)"
+                               R"(<joint joint="joint2" coef="1"/></fixed></tendon></mujoco>)"));
+  write("equality.xml",
+        replaced(arm, "</mujoco>",
+                 R"(<equality><joint name="mimic" joint1="joint2" joint2="joint1"/></equality>)"
+                 R"(</mujoco>)"));
+  write("eight_hinges.xml", planarArm(8, 0.25, ""));
+  std::ifstream ur5e_file(std::string(MPM_SCENES_DIR) + "/robots/ur5e.xml");
+  std::string ur5e((std::istreambuf_iterator<char>(ur5e_file)), {});
+  // A ball joint has 4 qpos values: the home keyframe would no longer fit.
+  const auto keyframe = ur5e.find("<keyframe>");
+  ur5e.erase(keyframe, ur5e.find("</keyframe>") + std::strlen("</keyframe>") - keyframe);
+  const char kWrist2[] = R"(name="wrist_2" type="hinge" axis="0 0 1" limited="true")";
+  write("ur5e_ball.xml", replaced(ur5e, kWrist2, R"(name="wrist_2" type="ball" limited="false")"));
   write("no_site.xml", replaced(arm, R"(<site name="ee" pos="1 0 0"/>)", ""));
   write("two_sites.xml",
         replaced(arm, R"(<site name="ee" pos="1 0 0"/>)",

@@ -10,7 +10,8 @@ add_executable(mujoco_tests
   prefix_collision_test.cpp
   primitive_contacts_test.cpp
   planning_test.cpp
-  scene_test.cpp)
+  scene_test.cpp
+  spatial_arm_test.cpp)
 # The support helpers, and the MuJoCo layer's internal headers (geometry_3d.h,
 # primitive_contacts.h), whose tests are white-box.
 target_include_directories(mujoco_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
@@ -19,5 +20,5 @@ target_include_directories(mujoco_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/supp
 target_compile_definitions(mujoco_tests PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}"
   MPM_PAPER_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/paper-data")
 target_link_libraries(mujoco_tests PRIVATE mpm::mujoco mpm::tasks mujoco::mujoco Threads::Threads
-  GTest::gtest_main mpm_warnings)
+  Eigen3::Eigen GTest::gtest_main mpm_warnings)
 gtest_discover_tests(mujoco_tests)

@@ -267,9 +267,11 @@ Tally compareModes(const std::shared_ptr<const mujoco::Scene>& scene, int motion
   };
   Tally tally;
   ob::ScopedState<> s1(sampled), s2(sampled), last_s(sampled), last_c(sampled);
+  std::uint64_t draws = 0;  // the starts' checks, not the motions'
   for (int m = 0; m < motions; ++m) {
     do {
       copyFromJoints(space, draw(), s1.get());
+      ++draws;
     } while (!sampled->isValid(s1.get()));
     std::vector<double> q = toJoints(space, s1.get());
     for (double& v : q) v += move(rng);
@@ -291,7 +293,7 @@ Tally compareModes(const std::shared_ptr<const mujoco::Scene>& scene, int motion
         ->pool()
         .collisionChecks();
   };
-  tally.sampled_checks = checks(sampled);
+  tally.sampled_checks = checks(sampled) - draws;
   tally.certified_checks = checks(certified);
   return tally;
 }
@@ -324,6 +326,24 @@ TEST_F(MotionValidatorTest, CertifiedEqualsSampledOnEveryShippedScene) {
       EXPECT_LT(t.certified_checks, t.sampled_checks);
     } else {
       EXPECT_EQ(t.certified_checks, t.sampled_checks);  // MuJoCo's bounds no distance
+    }
+  }
+}
+
+// The spatial arms on the 3D maps: MuJoCo's checker bounds no distance, so the certified
+// validator samples every state, as the sampled one does, and answers the same.
+TEST_F(MotionValidatorTest, CertifiedEqualsSampledOnTheSpatialScenes) {
+  std::uint_fast32_t seed = 100;
+  for (const char* arm : {"ur5e", "panda"}) {
+    for (const char* map : {"table", "shelf", "cage", "box"}) {
+      const std::string file = std::string(arm) + "_" + map + ".xml";
+      SCOPED_TRACE(file);
+      const auto scene = mujoco::Scene::load(mujoco::SceneSource::fromFile(scenePath(file)));
+      ASSERT_EQ(mujoco::chooseChecker(*scene).used, mujoco::CheckerKind::kMujoco);
+      const certified::Tally t = certified::compareModes(scene, 40, seed++);
+      EXPECT_GT(t.valid, 0);
+      EXPECT_GT(t.invalid, 0);
+      EXPECT_EQ(t.certified_checks, t.sampled_checks);
     }
   }
 }

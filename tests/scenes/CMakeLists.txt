@@ -1,5 +1,5 @@
 # Loads every MJCF file under scenes/ and checks the conventions of scenes/README.md.
-add_executable(scene_files_tests scene_files_test.cpp)
+add_executable(scene_files_tests scene_files_test.cpp spatial_scene_files_test.cpp)
 target_link_libraries(scene_files_tests PRIVATE mujoco::mujoco GTest::gtest_main mpm_warnings)
 # The test enumerates the source tree's scenes/ at run time, so new files are covered.
 target_compile_definitions(scene_files_tests PRIVATE MPM_SCENES_DIR="${MPM_SCENES_DIR}")

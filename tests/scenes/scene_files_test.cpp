@@ -5,30 +5,18 @@
 // holds standalone arms, maps/ holds obstacle-only maps, and top-level files are combined
 // scenes (a robot and a map joined with <include>). The expected values are worked out by
 // hand in the comments, not read back from the generator, so the test is an independent
-// check of scripts/generate_maps.py.
+// check of scripts/generate_maps.py. These are the planar arms' and maps' conventions; the
+// spatial ones (ur5e, panda, mbm_*) have theirs in spatial_scene_files_test.cpp.
 
-#include <mujoco/mujoco.h>
-
-#include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <array>
-#include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <memory>
 #include <optional>
 #include <regex>
-#include <set>
-#include <sstream>
-#include <string>
-#include <vector>
+
+#include "scene_files.h"
 
 namespace {
 
-namespace fs = std::filesystem;
+using namespace mpm::scene_files;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTol = 1e-9;
@@ -38,177 +26,6 @@ constexpr double kArmPlaneZ = 0.1;
 constexpr double kBaseClearance = 0.3;
 
 double deg(double degrees) { return degrees * kPi / 180.0; }
-
-const fs::path& scenesDir() {
-  static const fs::path dir = fs::path(MPM_SCENES_DIR);
-  return dir;
-}
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
-
-// mj_loadXML reports both errors (null model) and warnings (model plus text) through the
-// same buffer; the caller fails on either.
-ModelPtr loadModel(const fs::path& file, std::string* message) {
-  std::array<char, 1024> error{};
-  ModelPtr model(mj_loadXML(file.c_str(), nullptr, error.data(), static_cast<int>(error.size())));
-  *message = error.data();
-  return model;
-}
-
-// A warning (a full contact buffer, say) means a collision answer cannot be trusted, so
-// every test fails on one, as in MuJoCo's own test fixture.
-class MujocoTest : public ::testing::Test {
- protected:
-  MujocoTest() { mju_user_warning = &failOnWarning; }
-  ~MujocoTest() override { mju_user_warning = nullptr; }
-
-  // Loads or records a failure with MuJoCo's message; callers ASSERT on the result.
-  static ModelPtr load(const fs::path& file) {
-    std::string message;
-    ModelPtr model = loadModel(file, &message);
-    if (!model) {
-      ADD_FAILURE() << "mj_loadXML(" << file << ") failed: " << message;
-    } else if (!message.empty()) {
-      ADD_FAILURE() << "mj_loadXML(" << file << ") warned: " << message;
-    }
-    return model;
-  }
-
- private:
-  static void failOnWarning(const char* message) { ADD_FAILURE() << "MuJoCo warning: " << message; }
-};
-
-// A robot and a map composed into a temporary file. MuJoCo 2.2 resolves an include as
-// "folder of the main file" + path and so rejects absolute paths: the composition reaches
-// scenes/ through a relative path instead of copying files.
-class TempScene {
- public:
-  TempScene(const std::string& robot, const std::string& map, const std::string& extra_geoms = "") {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() /
-           ("mpm_scene_files_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-    const fs::path rel = fs::relative(scenesDir(), dir_);
-    path_ = dir_ / "scene.xml";
-    std::ofstream out(path_);
-    out << "<mujoco model=\"composed\">\n"
-        << "  <include file=\"" << (rel / "robots" / (robot + ".xml")).generic_string() << "\"/>\n"
-        << "  <include file=\"" << (rel / "maps" / (map + ".xml")).generic_string() << "\"/>\n";
-    if (!extra_geoms.empty()) out << "  <worldbody>" << extra_geoms << "</worldbody>\n";
-    out << "</mujoco>\n";
-  }
-  ~TempScene() {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-  TempScene(const TempScene&) = delete;
-  TempScene& operator=(const TempScene&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path dir_;
-  fs::path path_;
-};
-
-std::string name(const mjModel* m, mjtObj type, int id) {
-  const char* n = mj_id2name(m, type, id);
-  return n ? n : "";
-}
-
-struct Contacts {
-  std::set<std::string> obstacles;                      // obstacle_* geoms touched
-  std::set<std::pair<std::string, std::string>> pairs;  // geom names, sorted in each pair
-  int count = 0;
-};
-
-// What the planner does per check: kinematics and collision only.
-Contacts contactsAt(const mjModel* m, const std::vector<double>& q) {
-  Contacts result;
-  if (static_cast<int>(q.size()) != m->nq) {
-    ADD_FAILURE() << "configuration has " << q.size() << " values, model nq = " << m->nq;
-    return result;
-  }
-  DataPtr d(mj_makeData(m));
-  std::copy(q.begin(), q.end(), d->qpos);
-  mj_kinematics(m, d.get());
-  mj_collision(m, d.get());
-  result.count = d->ncon;
-  for (int i = 0; i < d->ncon; ++i) {
-    std::string a = name(m, mjOBJ_GEOM, d->contact[i].geom1);
-    std::string b = name(m, mjOBJ_GEOM, d->contact[i].geom2);
-    for (const std::string* g : {&a, &b}) {
-      if (g->rfind("obstacle_", 0) == 0) result.obstacles.insert(*g);
-    }
-    result.pairs.insert(std::minmax(a, b));
-  }
-  return result;
-}
-
-std::string describe(const Contacts& c) {
-  std::ostringstream out;
-  out << c.count << " contacts:";
-  for (const auto& [a, b] : c.pairs) out << " " << a << "-" << b;
-  return out.str();
-}
-
-// ---------------------------------------------------------------------------------------
-// File discovery.
-
-enum class Kind { kRobot, kMap, kScene, kOther };
-
-struct SceneFile {
-  fs::path path;  // absolute
-  std::string rel;
-  Kind kind;
-};
-
-Kind kindOf(const fs::path& rel) {
-  const auto depth = std::distance(rel.begin(), rel.end());
-  if (depth == 1) return Kind::kScene;
-  if (depth == 2 && *rel.begin() == "robots") return Kind::kRobot;
-  if (depth == 2 && *rel.begin() == "maps") return Kind::kMap;
-  return Kind::kOther;
-}
-
-std::vector<SceneFile> allSceneFiles() {
-  std::vector<SceneFile> files;
-  if (!fs::is_directory(scenesDir())) return files;
-  for (const auto& entry : fs::recursive_directory_iterator(scenesDir())) {
-    if (!entry.is_regular_file() || entry.path().extension() != ".xml") continue;
-    const fs::path rel = fs::relative(entry.path(), scenesDir());
-    files.push_back({entry.path(), rel.generic_string(), kindOf(rel)});
-  }
-  // Directory order is unspecified; a fixed order keeps test names stable.
-  std::sort(files.begin(), files.end(),
-            [](const SceneFile& a, const SceneFile& b) { return a.rel < b.rel; });
-  return files;
-}
-
-std::vector<SceneFile> filesOfKind(Kind kind) {
-  std::vector<SceneFile> out;
-  for (const SceneFile& f : allSceneFiles()) {
-    if (f.kind == kind) out.push_back(f);
-  }
-  return out;
-}
-
-// Readable parameters in gtest's failure messages.
-void PrintTo(const SceneFile& f, std::ostream* out) { *out << f.rel; }
-
-std::string testName(const ::testing::TestParamInfo<SceneFile>& info) {
-  std::string n = info.param.rel;
-  for (char& c : n) {
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  }
-  return n;
-}
 
 // Which arm a robot or combined scene holds, from its file name: armN[_cylinder][...].xml,
 // and default.xml is the 2-link capsule arm. The "_paper" variants have the link lengths of
@@ -368,8 +185,8 @@ TEST_P(ArmFileTest, FollowsTheArmConventions) {
 }
 
 std::vector<SceneFile> robotsAndScenes() {
-  std::vector<SceneFile> out = filesOfKind(Kind::kRobot);
-  for (const SceneFile& f : filesOfKind(Kind::kScene)) out.push_back(f);
+  std::vector<SceneFile> out = filesOfKind(Kind::kRobot, false);
+  for (const SceneFile& f : filesOfKind(Kind::kScene, false)) out.push_back(f);
   return out;
 }
 
@@ -463,7 +280,7 @@ TEST_P(RobotTest, NonAdjacentLinksCollide) {
   EXPECT_EQ(c_crossing.pairs.count(link1_link3), 1u) << describe(c_crossing);
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, RobotTest, ::testing::ValuesIn(filesOfKind(Kind::kRobot)),
+INSTANTIATE_TEST_SUITE_P(Robots, RobotTest, ::testing::ValuesIn(filesOfKind(Kind::kRobot, false)),
                          testName);
 
 // ---------------------------------------------------------------------------------------
@@ -504,7 +321,8 @@ TEST_P(MapTest, HoldsOnlyNamedPlanarObstaclesAwayFromTheBase) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Maps, MapTest, ::testing::ValuesIn(filesOfKind(Kind::kMap)), testName);
+INSTANTIATE_TEST_SUITE_P(Maps, MapTest, ::testing::ValuesIn(filesOfKind(Kind::kMap, false)),
+                         testName);
 
 struct Obstacle {
   int type;
@@ -656,13 +474,39 @@ INSTANTIATE_TEST_SUITE_P(Experiment, ExperimentSceneTest, ::testing::ValuesIn(ex
 TEST(SceneFiles, ShipsTheDocumentedFiles) {
   std::set<std::string> found;
   for (const SceneFile& f : allSceneFiles()) found.insert(f.rel);
-  for (const char* rel :
-       {"default.xml", "arm3_experiment.xml", "arm4_experiment.xml", "robots/arm2.xml",
-        "robots/arm3.xml", "robots/arm4.xml", "robots/arm2_cylinder.xml",
-        "robots/arm3_cylinder.xml", "robots/arm4_cylinder.xml", "robots/arm3_cylinder_paper.xml",
-        "robots/arm2_cylinder_rotated.xml", "maps/experiment.xml", "maps/experiment_first.xml",
-        "maps/empty.xml", "maps/table.xml", "maps/balls_near.xml", "maps/balls_far.xml",
-        "maps/random_balls.xml", "maps/random_boxes.xml"}) {
+  for (const char* rel : {"default.xml",
+                          "arm3_experiment.xml",
+                          "arm4_experiment.xml",
+                          "robots/arm2.xml",
+                          "robots/arm3.xml",
+                          "robots/arm4.xml",
+                          "robots/arm2_cylinder.xml",
+                          "robots/arm3_cylinder.xml",
+                          "robots/arm4_cylinder.xml",
+                          "robots/arm3_cylinder_paper.xml",
+                          "robots/arm2_cylinder_rotated.xml",
+                          "maps/experiment.xml",
+                          "maps/experiment_first.xml",
+                          "maps/empty.xml",
+                          "maps/table.xml",
+                          "maps/balls_near.xml",
+                          "maps/balls_far.xml",
+                          "maps/random_balls.xml",
+                          "maps/random_boxes.xml",
+                          "robots/ur5e.xml",
+                          "robots/panda.xml",
+                          "maps/mbm_table.xml",
+                          "maps/mbm_shelf.xml",
+                          "maps/mbm_cage.xml",
+                          "maps/mbm_box.xml",
+                          "ur5e_table.xml",
+                          "ur5e_shelf.xml",
+                          "ur5e_cage.xml",
+                          "ur5e_box.xml",
+                          "panda_table.xml",
+                          "panda_shelf.xml",
+                          "panda_cage.xml",
+                          "panda_box.xml"}) {
     EXPECT_EQ(found.count(rel), 1u) << rel;
   }
   for (const SceneFile& f : allSceneFiles()) {
