@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Write every MJCF file under scenes/ (robots, maps, combined scenes) from one source.
+"""Write the planar MJCF files under scenes/ (robots, maps, combined scenes) from one source.
 
     python3 scripts/generate_maps.py            # (re)write scenes/
     python3 scripts/generate_maps.py --check    # exit 1 if any shipped file differs
@@ -7,7 +7,8 @@
     python3 scripts/generate_maps.py --elementary-share  # how the invented maps were tuned
 
 Standard library only, no clock, no environment: two runs give byte-identical files, and
-the files committed under scenes/ are exactly this script's output (README.md excepted).
+the planar files committed under scenes/ are exactly this script's output (the spatial
+arms and 3D maps are generate_spatial_scenes.py's, which shares this script's helpers).
 Edit this script and re-run it rather than editing the XML by hand, so the robots, the
 maps and the tests' assumptions keep sharing one set of numbers.
 
