@@ -11,9 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "brute_force.h"
 #include "mjcf.h"
+#include "mpm/lattice/lattice_planner.h"
 #include "mpm/mujoco/arm_checker_factory.h"
 #include "mpm/mujoco/collision_checker.h"
+#include "mpm/mujoco/plan_replay.h"
 #include "mpm/mujoco/scene.h"
 #include "mujoco_fixture.h"
 
@@ -274,6 +277,75 @@ TEST_F(SpatialArmTest, TheLatticeKeyHoldsBothArms) {
     const auto scene = robot(arm);
     EXPECT_NO_THROW(Lattice(Lattice::kDefaultUnits, scene->jointRanges())) << arm;
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// Configuration goals plan through MuJoCo's checker.
+
+// A* on the skew chain among two balls: the optimal cost of an independent Dijkstra over
+// the whole lattice, WA* within its bound, every path free at 64 sub-steps a move.
+TEST_F(SpatialArmTest, AStarIsOptimalOnASkewChain) {
+  std::string xml = kSkewChain;
+  xml.insert(xml.find("<body"),
+             test::sphere("ball_a", 0.35, 0.3, 0.12) + test::sphere("ball_b", -0.3, -0.2, 0.15));
+  const auto scene = Scene::load(SceneSource::fromString(xml));
+  CollisionChecker checker(scene);
+  const Lattice lattice(16, scene->jointRanges());
+  const test::BruteForceWorld w = test::worldOf(lattice, 4, CostModel::unit());
+  std::mt19937 rng(5);
+  int solved = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    LatticeTask task;
+    task.start = test::randomFree(rng, lattice, checker);
+    const LatticeConfig goal = test::randomFree(rng, lattice, checker);
+    task.goal = ConfigurationGoal{goal};
+    const auto is_goal = [goal](const LatticeConfig& q) { return q == goal; };
+    const auto optimal = test::bruteForceCost(checker, w, task.start, is_goal);
+    for (double weight : {1.0, 2.0}) {
+      SCOPED_TRACE("trial " + std::to_string(trial) + " w " + std::to_string(weight));
+      LatticePlannerOptions options;
+      options.problem.checks_per_step = 4;
+      options.search.weight = weight;
+      const LatticePlan plan = planOnLattice(lattice, checker, scene->reach(), task, options);
+      if (!optimal) {
+        EXPECT_EQ(plan.search.status, SearchStatus::kNoPath);
+        continue;
+      }
+      ASSERT_EQ(plan.search.status, SearchStatus::kSolved) << plan.message;
+      EXPECT_NEAR(test::verifiedCost(plan, checker, w, is_goal), plan.search.cost, 1e-9);
+      EXPECT_LE(plan.search.cost, weight * *optimal + 1e-9);
+      if (weight == 1.0) EXPECT_NEAR(plan.search.cost, *optimal, 1e-9);
+    }
+    solved += optimal.has_value();
+  }
+  EXPECT_GT(solved, 0);
+}
+
+// The UR5e from home to a pose over the table, by WA* at the default resolution: a free
+// path of unit moves from the start to the goal, free at 64 sub-steps a move.
+TEST_F(SpatialArmTest, Ur5ePlansOverTheTable) {
+  const auto scene = Scene::load(SceneSource::fromFile(scenePath("ur5e_table.xml")));
+  const auto checker = makeArmChecker(scene);
+  const Lattice lattice(Lattice::kDefaultUnits, scene->jointRanges());
+  LatticeTask task;
+  task.start = lattice.nearest(homeOf(*scene));
+  const LatticeConfig goal = lattice.nearest({0.8, -0.6, 1.2, -2.2, -kHalfPi, 0.0});
+  task.goal = ConfigurationGoal{goal};
+  LatticePlannerOptions options;
+  options.search.weight = 2.0;
+  const LatticePlan plan = planOnLattice(lattice, *checker, scene->reach(), task, options);
+  ASSERT_EQ(plan.search.status, SearchStatus::kSolved) << plan.message;
+  ASSERT_GE(plan.path.size(), 2u);
+  EXPECT_EQ(plan.path.front(), task.start);
+  EXPECT_EQ(plan.path.back(), goal);
+  std::vector<std::vector<double>> radians;
+  for (std::size_t i = 0; i < plan.path.size(); ++i) {
+    if (i > 0)
+      EXPECT_GE(lattice.actionBetween(plan.path[i - 1].data(), plan.path[i].data()), 0) << i;
+    radians.push_back(lattice.toRadians(plan.path[i]));
+  }
+  CollisionChecker mujoco(scene);
+  EXPECT_TRUE(replayPlan(mujoco, radians, 64).clean());
 }
 
 }  // namespace
