@@ -314,7 +314,9 @@ TEST_F(SpatialArmTest, AStarIsOptimalOnASkewChain) {
       ASSERT_EQ(plan.search.status, SearchStatus::kSolved) << plan.message;
       EXPECT_NEAR(test::verifiedCost(plan, checker, w, is_goal), plan.search.cost, 1e-9);
       EXPECT_LE(plan.search.cost, weight * *optimal + 1e-9);
-      if (weight == 1.0) EXPECT_NEAR(plan.search.cost, *optimal, 1e-9);
+      if (weight == 1.0) {
+        EXPECT_NEAR(plan.search.cost, *optimal, 1e-9);
+      }
     }
     solved += optimal.has_value();
   }
@@ -340,8 +342,9 @@ TEST_F(SpatialArmTest, Ur5ePlansOverTheTable) {
   EXPECT_EQ(plan.path.back(), goal);
   std::vector<std::vector<double>> radians;
   for (std::size_t i = 0; i < plan.path.size(); ++i) {
-    if (i > 0)
+    if (i > 0) {
       EXPECT_GE(lattice.actionBetween(plan.path[i - 1].data(), plan.path[i].data()), 0) << i;
+    }
     radians.push_back(lattice.toRadians(plan.path[i]));
   }
   CollisionChecker mujoco(scene);
