@@ -36,6 +36,29 @@ TEST(TaskGenerator, SameSeedSameTasks) {
   }
 }
 
+// A joint whose range leaves zero out (like the Panda's elbow, [-3.07, -0.07]) still gets
+// tasks, every start and goal inside the range.
+TEST(TaskGenerator, RangesWithoutZeroGetTasks) {
+  std::vector<JointRange> ranges = test::toyJointRanges(2);
+  ranges[1].lower = -3.0;
+  ranges[1].upper = -0.5;
+  const Lattice lattice(32, ranges);
+  ASSERT_GT(lattice.minIndex(1), -16);
+  ASSERT_LT(lattice.maxIndex(1), 0);
+  test::ToyArm arm({1.0, 1.0}, {});
+  TaskGeneratorOptions options;
+  options.count = 10;
+  for (bool solvable : {false, true}) {
+    options.solvable = solvable;
+    const auto tasks = generateTasks(lattice, arm, {arm.reachFromJoint(), {0, 0}}, options);
+    ASSERT_EQ(tasks.size(), 10u);
+    for (const TaskRecord& r : tasks) {
+      EXPECT_TRUE(lattice.contains(r.task.start));
+      EXPECT_TRUE(lattice.contains(std::get<ConfigurationGoal>(r.task.goal).config));
+    }
+  }
+}
+
 // An arm in contact everywhere (a disc over its base) is an error, not an endless loop.
 TEST(TaskGenerator, ArmCollidingEverywhereIsAnError) {
   const Lattice lattice(16, test::toyJointRanges(2));

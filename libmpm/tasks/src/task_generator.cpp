@@ -79,9 +79,14 @@ std::vector<TaskRecord> generateTasks(const Lattice& lattice, ArmChecker& checke
   planner.problem.prefix_heuristic = false;
   // Only whether a path exists matters here, not how short a WA* path is.
   planner.shortcut = false;
-  // A configuration-validity oracle that shares nothing with the searches below.
-  LatticeProblem oracle(lattice, checker, ConfigurationGoal{LatticeConfig(lattice.dof(), 0)},
-                        planner.problem, 1.0);
+  // A configuration-validity oracle that shares nothing with the searches below. Its goal
+  // is never searched for, but must be on the lattice: zero, or the nearest value to it of
+  // a joint whose range leaves zero out (the Panda's elbow).
+  LatticeConfig anywhere(lattice.dof());
+  for (std::size_t i = 0; i < anywhere.size(); ++i) {
+    anywhere[i] = std::clamp(0, lattice.minIndex(i), lattice.maxIndex(i));
+  }
+  LatticeProblem oracle(lattice, checker, ConfigurationGoal{anywhere}, planner.problem, 1.0);
   const double radius = reach.total();
 
   std::vector<TaskRecord> tasks;
