@@ -19,7 +19,8 @@ tests/mujoco/spatial_arm_test.cpp check them):
 Body k is DH frame k-1 turned by joint k, so joint k is a hinge about the body's z axis at
 its origin and the body's pose in its parent is the constant part of the DH transform. Site
 `ee` sits at the flange. Links are capsules around the joint housings and tubes of the real
-links (sizes from the arms' data sheets, rounded up); the base is a world geom that touches
+links (radii of 4-8 cm chosen to be a little fatter than the real links, not fitted to
+the makers' meshes); the base is a world geom that touches
 no link but the second and later ones (contype 2, conaffinity 0 against the links'
 conaffinity 3), since MuJoCo's parent-child filter never applies to the world body. Each
 robot has a keyframe `home`, collision-free on every map here.
