@@ -436,13 +436,19 @@ def elementary_share(obstacles, tasks=1000, seed=1, units=256):
     return 100.0 * colliding / tasks
 
 
-def main():
+def scenes_parser(description):
+    """The options every scene generator takes: where to write, or --check."""
     root = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "scenes")
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description)
     parser.add_argument("--out", default=os.path.normpath(root),
                         help="scenes folder to write (default: the repository's scenes/)")
     parser.add_argument("--check", action="store_true",
                         help="write nothing; exit 1 if a file is missing or differs")
+    return parser
+
+
+def main():
+    parser = scenes_parser(__doc__.splitlines()[0])
     parser.add_argument("--elementary-share", action="store_true",
                         help="write nothing; print each map's elementary-solution collision "
                         "share next to the paper's Table 1 (takes ~20 s)")

@@ -31,7 +31,6 @@ worldbody like the planar maps, with their nearest point at least MAP_BASE_CLEAR
 the base joint's axis.
 """
 
-import argparse
 import math
 import os
 import sys
@@ -286,13 +285,7 @@ def all_files():
 
 
 def main():
-    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "scenes")
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=os.path.normpath(root),
-                        help="scenes folder to write (default: the repository's scenes/)")
-    parser.add_argument("--check", action="store_true",
-                        help="write nothing; exit 1 if a file is missing or differs")
-    args = parser.parse_args()
+    args = generate_maps.scenes_parser(__doc__.splitlines()[0]).parse_args()
     return generate_maps.write_files(all_files(), args.out, args.check)
 
 if __name__ == "__main__":
