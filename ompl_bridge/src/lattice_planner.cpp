@@ -444,8 +444,8 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     options.search.stop = [&ptc, &satisfied] { return satisfied || ptc(); };
     hooks.on_solution = [&](const AnytimeSolution& solution,
                             const std::vector<LatticeConfig>& configs) {
-      current_weight_ = solution.proven_optimal ? solution.weight
-                                                : nextAnytimeWeight(solution.weight, weight_step_);
+      current_weight_ =
+          solution.proven_optimal ? solution.weight : nextAnytimeWeight(solution, weight_step_);
       if (!(solution.cost < best_cost_.load())) return;  // no better than the last one
       auto path = makePath(configs);
       best_cost_ = solution.cost;

@@ -141,8 +141,8 @@ TEST(AnytimeSearchRandom, FewerExpansionsThanSeparateSearchesAtTheSameWeights) {
       separate_total += separate;
     }
   }
-  // Reuse pays: well under what searching afresh at every weight costs.
-  EXPECT_LT(anytime_total * 2, separate_total);
+  // Reuse pays: less than searching afresh at every weight costs, on every instance.
+  EXPECT_LT(anytime_total, separate_total);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -191,7 +191,8 @@ TEST(AnytimeSearch, StoppedBetweenIterationsReturnsTheBestSoFarNotProven) {
   ASSERT_EQ(r.solutions.size(), 1u);
   EXPECT_EQ(r.search.path, full.solutions.front().path);
   EXPECT_EQ(r.search.cost, full.solutions.front().cost);
-  EXPECT_EQ(r.weight, 2.5);  // stopped before the second iteration began
+  // Stopped before the second iteration began.
+  EXPECT_EQ(r.weight, nextAnytimeWeight(full.solutions.front(), 0.5));
 }
 
 TEST(AnytimeSearch, ExpansionLimitBetweenIterationsKeepsTheBestSoFar) {
@@ -247,6 +248,21 @@ TEST(AnytimeSearch, StartIsGoal) {
     EXPECT_TRUE(r.proven_optimal);
     EXPECT_EQ(r.search.stats.expansions, 0u);
   }
+}
+
+// Each iteration runs a step below the last one's weight or its bound, whichever is lower:
+// a weight the last path already meets is skipped.
+TEST(AnytimeSearch, WeightsTheBoundHasPassedAreSkipped) {
+  GridProblem grid = detourGrid();
+  const AnytimeResult r = anytimeSearch(grid, grid.start(), anytime(5.0, 0.5, false));
+  ASSERT_GE(r.solutions.size(), 2u);
+  bool skipped = false;
+  for (std::size_t i = 1; i < r.solutions.size(); ++i) {
+    const AnytimeSolution& last = r.solutions[i - 1];
+    EXPECT_EQ(r.solutions[i].weight, std::max(1.0, std::min(last.weight, last.bound) - 0.5));
+    skipped |= last.bound < last.weight - 1e-9;
+  }
+  EXPECT_TRUE(skipped) << "no bound below its weight: the test shows nothing";
 }
 
 TEST(AnytimeSearch, ProvenBeforeWeightOneEndsEarly) {

@@ -127,7 +127,7 @@ class Anytime {
       }
       publish(result, lower);
       if (result.solutions.back().proven_optimal) return SearchStatus::kSolved;
-      weight_ = nextAnytimeWeight(weight_, options_.weight_step);
+      weight_ = nextAnytimeWeight(result.solutions.back(), options_.weight_step);
       // Between iterations too: a callback that has seen enough (OMPL's objective met)
       // stops the next one before it starts, even one that would expand nothing.
       if (limitReached()) return stopped_;
@@ -383,6 +383,10 @@ class Anytime {
 }  // namespace
 
 double nextAnytimeWeight(double weight, double step) { return std::max(1.0, weight - step); }
+
+double nextAnytimeWeight(const AnytimeSolution& solution, double step) {
+  return nextAnytimeWeight(std::min(solution.weight, solution.bound), step);
+}
 
 AnytimeResult anytimeSearch(SearchProblem& problem, StateKey start, const AnytimeOptions& options,
                             const AnytimeCallback& on_solution) {

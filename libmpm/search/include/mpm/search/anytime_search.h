@@ -46,7 +46,8 @@ struct AnytimeOptions {
   static constexpr double kDefaultInitialWeight = 3.0;
   static constexpr double kDefaultWeightStep = 0.5;
   double initial_weight = kDefaultInitialWeight;  ///< w0 >= 1, finite
-  /// The weight falls by this much after every iteration (> 0), to 1 at the last.
+  /// The weight falls by this much after every iteration (> 0), to 1 at the last; from the
+  /// iteration's bound rather than its weight if that is lower (nextAnytimeWeight).
   double weight_step = kDefaultWeightStep;
   /// Lazy evaluation, the limits, the stop callback and the deadline; `weight` is ignored.
   SearchOptions search;
@@ -85,6 +86,10 @@ using AnytimeCallback = std::function<void(const AnytimeSolution&)>;
 
 /// The weight of the iteration after one at `weight`: `step` lower, never below 1.
 double nextAnytimeWeight(double weight, double step);
+/// The weight of the iteration after the one that found `solution`: `step` below the
+/// smaller of its weight and its bound. An iteration at a weight the path already meets
+/// could promise nothing better, so the weights the bound has passed are skipped.
+double nextAnytimeWeight(const AnytimeSolution& solution, double step);
 
 /// Runs ARA* from `start`, calling `on_solution` (if set) with every iteration's solution as
 /// soon as it is found, from the search's thread. Throws std::invalid_argument for options out
