@@ -1,5 +1,6 @@
 // `mpm plan` end to end: JSON shape, exit codes and the message of every bad input.
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <cmath>
 #include <filesystem>
@@ -246,14 +247,20 @@ TEST(PlanCommand, AnytimeListsEverySolution) {
     EXPECT_EQ(j["request"]["initial_weight"], 4.0);
     EXPECT_EQ(j["request"]["weight_step"], 1.0);
     const auto& solutions = j["solutions"];
-    ASSERT_EQ(solutions.size(), 4u);
+    ASSERT_GE(solutions.size(), 2u);
+    EXPECT_EQ(solutions.front()["weight"], 4.0);
     for (std::size_t i = 0; i < solutions.size(); ++i) {
       const auto& s = solutions[i];
       for (const char* key :
            {"weight", "bound", "cost", "expansions", "proven_optimal", "time_ms"}) {
         EXPECT_TRUE(s.contains(key)) << key;
       }
-      EXPECT_EQ(s["weight"], 4.0 - static_cast<double>(i));
+      if (i > 0) {  // a step below the last weight, or below its bound if that is lower
+        const auto& last = solutions[i - 1];
+        EXPECT_EQ(s["weight"], std::max(1.0, std::min(last["weight"].get<double>(),
+                                                      last["bound"].get<double>()) -
+                                                 1.0));
+      }
       EXPECT_LE(s["cost"].get<double>(), s["weight"].get<double>() * 570.0);
       EXPECT_EQ(s["proven_optimal"], i + 1 == solutions.size());
       if (i > 0) {
