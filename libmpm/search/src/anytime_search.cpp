@@ -49,8 +49,11 @@ struct Entry {
   double step;
 };
 static_assert(sizeof(Entry) == 40, "docs/DESIGN.md quotes 40 bytes");
-/// std::*_heap keeps the largest first: "largest" is the one that pops last.
-bool popsAfter(const Entry& a, const Entry& b) { return popsBefore(b.e, a.e); }
+/// std::*_heap keeps the largest first: "largest" is the one that pops last. A type, not a
+/// function: std::*_heap then inlines the comparison instead of calling through a pointer.
+struct PopsAfter {
+  bool operator()(const Entry& a, const Entry& b) const { return popsBefore(b.e, a.e); }
+};
 
 /// What ARA* keeps per state besides the table's g and parent.
 struct Extra {
@@ -134,7 +137,7 @@ class Anytime {
       ++iteration_;
       for (Entry& entry : next_) entry.e.f = entry.e.g + weight_ * extras_[entry.e.state].h;
       heap_.swap(next_);
-      std::make_heap(heap_.begin(), heap_.end(), popsAfter);
+      std::make_heap(heap_.begin(), heap_.end(), PopsAfter{});
     }
   }
 
@@ -144,7 +147,7 @@ class Anytime {
       const Entry top = heap_.front();
       // The goal's f is its g (h = 0 there).
       if (top.e.f >= (goal_ == kNoNode ? kInf : table_[goal_].g)) return Iteration::kEnded;
-      std::pop_heap(heap_.begin(), heap_.end(), popsAfter);
+      std::pop_heap(heap_.begin(), heap_.end(), PopsAfter{});
       heap_.pop_back();
       const std::uint32_t n = top.e.state;
       Extra& extra = extras_[n];
@@ -328,7 +331,7 @@ class Anytime {
   void push(Entry entry) {
     entry.e.seq = stats_.generated++;
     heap_.push_back(entry);
-    std::push_heap(heap_.begin(), heap_.end(), popsAfter);
+    std::push_heap(heap_.begin(), heap_.end(), PopsAfter{});
   }
 
   std::uint64_t bytesHeld() const {
