@@ -10,7 +10,8 @@ add_executable(mujoco_tests
   prefix_collision_test.cpp
   primitive_contacts_test.cpp
   planning_test.cpp
-  scene_test.cpp)
+  scene_test.cpp
+  spatial_goals_test.cpp)
 # The support helpers, and the MuJoCo layer's internal headers (geometry_3d.h,
 # primitive_contacts.h), whose tests are white-box.
 target_include_directories(mujoco_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mpm/lattice/spatial_goal.h"
+
 namespace mpm {
 namespace {
 
@@ -237,6 +239,18 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
       msg << "goal point (" << xy->x << ", " << xy->y << ") is " << d << " from the base at ("
           << reach.base[0] << ", " << reach.base[1] << "), beyond the arm's reach " << reach.total()
           << " plus tolerance " << xy->tolerance;
+      return invalid(SearchStatus::kInvalidGoal, msg.str());
+    }
+  } else if (const auto point = custom_goal ? std::nullopt : spatialGoalPoint(problem.goal())) {
+    // Position and pose goals: the site is never farther from the first joint's anchor.
+    const double tolerance = problem.goalTolerance();
+    const double d = pointDistance(reach.base, (*point)[0], (*point)[1], (*point)[2]);
+    if (reach.total() > 0.0 && d > reach.total() + tolerance) {
+      std::ostringstream msg;
+      msg << "goal point (" << (*point)[0] << ", " << (*point)[1] << ", " << (*point)[2] << ") is "
+          << d << " from the first joint at (" << reach.base[0] << ", " << reach.base[1] << ", "
+          << reach.base[2] << "), beyond the arm's reach " << reach.total() << " plus tolerance "
+          << tolerance;
       return invalid(SearchStatus::kInvalidGoal, msg.str());
     }
   }

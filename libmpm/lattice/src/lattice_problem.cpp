@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mpm/lattice/spatial_goal.h"
+
 namespace mpm {
 
 LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal goal,
@@ -41,21 +43,33 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
     goal_key_ = lattice_.encode(cfg->config, 0);
     widenPrefixHeuristic(options_.prefix_cells);
   } else {
-    const auto& xy = std::get<EndEffectorGoal>(goal_);
-    if (!std::isfinite(xy.x) || !std::isfinite(xy.y)) {
-      throw std::invalid_argument("the goal point must be finite");
-    }
-    if (!std::isfinite(xy.tolerance) || xy.tolerance < 0.0) {
-      throw std::invalid_argument("the goal tolerance must be a finite number >= 0, got " +
-                                  std::to_string(xy.tolerance));
+    double tolerance = 0.0;
+    if (const auto* xy = std::get_if<EndEffectorGoal>(&goal_)) {
+      if (!std::isfinite(xy->x) || !std::isfinite(xy->y)) {
+        throw std::invalid_argument("the goal point must be finite");
+      }
+      if (!std::isfinite(xy->tolerance) || xy->tolerance < 0.0) {
+        throw std::invalid_argument("the goal tolerance must be a finite number >= 0, got " +
+                                    std::to_string(xy->tolerance));
+      }
+      tolerance = xy->tolerance;
+    } else if (auto* xyz = std::get_if<PositionGoal>(&goal_)) {
+      *xyz = validated(*xyz, "position goal");
+      tolerance = xyz->tolerance;
+    } else {
+      auto& pose = std::get<PoseGoal>(goal_);
+      pose = validated(pose, "pose goal");
     }
     if (!(max_ee_step_ > 0.0) || !std::isfinite(max_ee_step_)) {
       throw std::invalid_argument("the largest end-effector step must be positive and finite");
     }
-    if (options_.prefix_heuristic && GoalSetDistance::fits(lattice_, options_.prefix_cells)) {
+    // The goal set tabulates "distance <= tolerance", which is the whole test of xy and
+    // position goals; a pose goal's test has an orientation part it does not know.
+    if (!std::holds_alternative<PoseGoal>(goal_) && options_.prefix_heuristic &&
+        GoalSetDistance::fits(lattice_, options_.prefix_cells)) {
       goal_set_.emplace(
-          lattice_, checker_, [this](const int* config) { return goalDistance(config); },
-          xy.tolerance, max_ee_step_, options_.prefix_cells);
+          lattice_, checker_, [this](const int* config) { return goalDistance(config); }, tolerance,
+          max_ee_step_, options_.prefix_cells);
     }
   }
 }
@@ -90,7 +104,7 @@ bool LatticeProblem::isFree(const int* config) { return isFree(vertex(config), c
 bool LatticeProblem::isFree(std::uint32_t index, const int* config) {
   Vertex& v = vertices_[index];
   if (v.status == kUnknown) {
-    for (std::size_t i = 0; i < lattice_.dof(); ++i) q_[i] = lattice_.toRadians(i, config[i]);
+    loadRadians(config);
     v.status = checkConfiguration(q_.data()) ? kFree : kColliding;
   }
   return v.status == kFree;
@@ -253,12 +267,33 @@ bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
   return true;  // not reached for successors: every move changes one joint
 }
 
-double LatticeProblem::goalDistance(const int* config) {
-  const auto* xy = std::get_if<EndEffectorGoal>(&goal_);
-  if (!xy) return 0.0;
+void LatticeProblem::loadRadians(const int* config) {
   for (std::size_t i = 0; i < lattice_.dof(); ++i) q_[i] = lattice_.toRadians(i, config[i]);
-  const auto p = checker_.endEffector(q_.data());
-  return std::hypot(p[0] - xy->x, p[1] - xy->y);
+}
+
+double LatticeProblem::goalDistance(const int* config) {
+  if (std::holds_alternative<ConfigurationGoal>(goal_)) return 0.0;
+  loadRadians(config);
+  if (const auto* xy = std::get_if<EndEffectorGoal>(&goal_)) {
+    const auto p = checker_.endEffector(q_.data());
+    return std::hypot(p[0] - xy->x, p[1] - xy->y);
+  }
+  const auto point = *spatialGoalPoint(goal_);
+  return pointDistance(checker_.endEffector(q_.data()), point[0], point[1], point[2]);
+}
+
+double LatticeProblem::orientationDistance(const int* config) {
+  const auto* pose = std::get_if<PoseGoal>(&goal_);
+  if (!pose) return 0.0;
+  loadRadians(config);
+  return rotationAngle(checker_.endEffectorPose(q_.data()).orientation, pose->orientation);
+}
+
+double LatticeProblem::goalTolerance() const {
+  if (const auto* xy = std::get_if<EndEffectorGoal>(&goal_)) return xy->tolerance;
+  if (const auto* xyz = std::get_if<PositionGoal>(&goal_)) return xyz->tolerance;
+  if (const auto* pose = std::get_if<PoseGoal>(&goal_)) return pose->tolerance;
+  return 0.0;
 }
 
 bool LatticeProblem::isGoal(StateKey state) {
@@ -268,7 +303,11 @@ bool LatticeProblem::isGoal(StateKey state) {
   lattice_.decode(state, scratch_.data());
   // The same test, tabulated (once the heuristic has built the table).
   if (goal_set_ && goal_set_->built()) return goal_set_->isGoal(scratch_.data());
-  return goalDistance(scratch_.data()) <= std::get<EndEffectorGoal>(goal_).tolerance;
+  if (const auto* pose = std::get_if<PoseGoal>(&goal_)) {
+    loadRadians(scratch_.data());
+    return isReached(checker_.endEffectorPose(q_.data()), *pose);
+  }
+  return goalDistance(scratch_.data()) <= goalTolerance();
 }
 
 double LatticeProblem::heuristic(StateKey state) {
@@ -292,10 +331,25 @@ double LatticeProblem::heuristic(StateKey state) {
     if (d == GoalSetDistance::kUnreachable) return std::numeric_limits<double>::infinity();
     return unit * d;
   }
-  // Each move brings the tip at most max_ee_step_ closer, and the goal ball is reached
-  // tolerance short of its centre: admissible, and consistent since |h(s) - h(s')| <= 1.
-  const double tol = std::get<EndEffectorGoal>(goal_).tolerance;
-  return unit * std::max(0.0, goalDistance(scratch_.data()) - tol) / max_ee_step_;
+  // The straight-line bound: a unit move turns one joint by delta, which moves the site by
+  // at most max_ee_step_ (the chord of the largest reach from any joint's axis), so a path
+  // makes at least (d - tolerance) / max_ee_step_ moves before the site is within the
+  // tolerance of the point, d its distance now (for xy goals the distance in the plane,
+  // which a move shortens no more than the distance in space). The same holds of a pose goal's
+  // orientation: a move turns the site's frame by delta about one axis, which changes its angle to
+  // the goal's orientation by at most delta (rotationAngle is a metric), so (angle - orientation
+  // tolerance) / delta moves are needed too, and the larger of the two counts bounds the moves
+  // left. Admissible as a count of moves times the cheapest move; consistent because each count
+  // changes by at most 1 per move, hence h by at most the cheapest move, which no move undercuts.
+  const double moves =
+      std::max(0.0, goalDistance(scratch_.data()) - goalTolerance()) / max_ee_step_;
+  if (const auto* pose = std::get_if<PoseGoal>(&goal_)) {
+    const double turns =
+        std::max(0.0, orientationDistance(scratch_.data()) - pose->orientation_tolerance) /
+        lattice_.delta();
+    return unit * std::max(moves, turns);
+  }
+  return unit * moves;
 }
 
 std::size_t LatticeProblem::memoryBytes() const {

@@ -102,6 +102,16 @@ std::array<double, 3> CollisionChecker::endEffector(const double* q) {
   return {p[0], p[1], p[2]};
 }
 
+EndEffectorPose CollisionChecker::endEffectorPose(const double* q) {
+  setConfiguration(q);
+  const int site = scene_->siteId();
+  const mjtNum* p = data_->site_xpos + 3 * site;
+  EndEffectorPose pose;
+  pose.position = {p[0], p[1], p[2]};
+  mju_mat2Quat(pose.orientation.data(), data_->site_xmat + 9 * site);
+  return pose;
+}
+
 std::vector<Contact> CollisionChecker::contacts(const double* q) {
   setConfiguration(q);
   mj_collision(&scene_->model(), data_);

@@ -127,4 +127,9 @@ std::array<double, 3> PlanarArmChecker::endEffector(const double* q) {
   return {p.x, p.y, p.z};
 }
 
+EndEffectorPose PlanarArmChecker::endEffectorPose(const double* q) {
+  if (!fallback_) fallback_ = std::make_unique<CollisionChecker>(scene_);
+  return fallback_->endEffectorPose(q);
+}
+
 }  // namespace mpm::mujoco

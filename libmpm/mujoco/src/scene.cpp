@@ -228,7 +228,7 @@ void Scene::findArm() {
     reach_.from_joint[i] = sum;
   }
   const mjtNum* base = d->xanchor + 3 * joints_.front().joint_id;
-  reach_.base = {base[0], base[1]};
+  reach_.base = {base[0], base[1], base[2]};
   mj_deleteData(d);
 }
 

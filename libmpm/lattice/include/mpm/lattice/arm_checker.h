@@ -1,6 +1,7 @@
 #pragma once
 // What the lattice layer needs from a robot model: collision of a configuration and the
-// end-effector position. The MuJoCo layer implements it; tests implement it on toy worlds.
+// end-effector position (and, for pose goals, its orientation). The MuJoCo layer implements it;
+// tests implement it on toy worlds.
 //
 // Optionally, a checker can also tell collisions of the links nearest the base alone
 // (isPrefixColliding), and bound how far the arm is from contact (clearance() and
@@ -12,6 +13,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
+
+#include "mpm/lattice/spatial_goal.h"
 
 namespace mpm {
 
@@ -31,6 +35,13 @@ class ArmChecker {
 
   /// World position of the end effector at `q`.
   virtual std::array<double, 3> endEffector(const double* q) = 0;
+
+  /// World position and orientation of the end effector at `q`, for pose goals. Checkers
+  /// that know positions only (toy arms) throw std::logic_error: a pose goal on them is
+  /// misuse, and a made-up orientation would be a wrong answer.
+  virtual EndEffectorPose endEffectorPose(const double* /*q*/) {
+    throw std::logic_error("this arm checker gives end-effector positions only, not poses");
+  }
 
   /// A lower bound on the distance between the two geometries of every pair isColliding()
   /// tests (obstacle-link, non-adjacent links) at `q`, less the checker's own numerical

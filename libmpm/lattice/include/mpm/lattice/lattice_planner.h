@@ -146,15 +146,16 @@ struct LatticePlan {
 struct ArmReach {
   /// Upper bound on the distance between joint i's axis and the end effector.
   std::vector<double> from_joint;
-  /// Where the first joint's axis meets the plane of the arm.
-  std::array<double, 2> base{0.0, 0.0};
+  /// The first joint's anchor (for planar arms, where its axis meets the plane of the arm):
+  /// the end effector is never farther from it than total().
+  std::array<double, 3> base{0.0, 0.0, 0.0};
   double total() const { return from_joint.empty() ? 0.0 : from_joint.front(); }
 };
 
 /// Throws std::invalid_argument for misuse: a start or goal configuration with the wrong
 /// joint count or off the lattice's ranges, bad options (shortcut limits included). A start
-/// or goal in collision, a join in collision, or an xy goal out of reach, is an outcome
-/// (kInvalidStart / kInvalidGoal) with a message. `reach` may be empty (no joints) for cfg
+/// or goal in collision, a join in collision, or an xy, position or pose goal out of reach, is an
+/// outcome (kInvalidStart / kInvalidGoal) with a message. `reach` may be empty (no joints) for cfg
 /// goals and custom goals: then nothing is known of the arm's reach.
 LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const ArmReach& reach,
                           const LatticeTask& task, const LatticePlannerOptions& options,

@@ -1,6 +1,6 @@
 #pragma once
 // The planning problem on the joint lattice as a SearchProblem: unit moves, a cost model,
-// a cfg or xy goal with its admissible, consistent heuristic, and edge checks at
+// a cfg, xy, position or pose goal with its admissible, consistent heuristic, and edge checks at
 // `checks_per_step` configurations per unit move, all cached so that no configuration and
 // no edge is checked twice in one search.
 
@@ -105,8 +105,15 @@ class LatticeProblem : public SearchProblem {
   /// Whether a configuration is collision-free (cached).
   bool isFree(const int* config);
   bool isFree(const LatticeConfig& config) { return isFree(config.data()); }
-  /// Planar distance of the end effector to an xy goal (0 for cfg goals).
+  /// Distance of the end effector to the goal point: in the plane for xy goals, in space
+  /// for position and pose goals (0 for cfg goals).
   double goalDistance(const int* config);
+  /// Angle between the end effector's orientation and a pose goal's (0 for other goals).
+  double orientationDistance(const int* config);
+  /// The goal point's tolerance (0 for cfg goals).
+  double goalTolerance() const;
+  /// The goal, as validated (a pose goal's quaternion normalised).
+  const Goal& goal() const { return goal_; }
 
   const Lattice& lattice() const { return lattice_; }
   const LatticeProblemOptions& options() const { return options_; }
@@ -150,6 +157,8 @@ class LatticeProblem : public SearchProblem {
   /// `end` is the record of the move's end if known, else kNoVertex.
   bool isMoveFree(std::uint32_t index, const int* config, int action, std::uint32_t end);
   bool checkConfiguration(const double* q);
+  /// q_ = the configuration's joint values in radians.
+  void loadRadians(const int* config);
 
   const Lattice& lattice_;
   ArmChecker& checker_;

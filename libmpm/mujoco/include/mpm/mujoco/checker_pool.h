@@ -55,6 +55,7 @@ class CheckerPool {
 
   bool isColliding(const double* q) const { return lease()->isColliding(q); }
   std::array<double, 3> endEffector(const double* q) const { return lease()->endEffector(q); }
+  EndEffectorPose endEffectorPose(const double* q) const { return lease()->endEffectorPose(q); }
 
   /// The checker every lease gets, and why the native one was refused, if it was.
   const CheckerChoice& choice() const { return choice_; }

@@ -48,6 +48,8 @@ class CollisionChecker : public ArmChecker {
   std::size_t dof() const override { return scene_->dof(); }
   bool isColliding(const double* q) override;
   std::array<double, 3> endEffector(const double* q) override;
+  /// The site's site_xpos and site_xmat after mj_kinematics (as a unit quaternion).
+  EndEffectorPose endEffectorPose(const double* q) override;
   /// Contacts between geoms that only the first `joints` joints move (or none): MuJoCo
   /// places a body from its ancestors' joints alone, so those contacts do not depend on
   /// the later joints' values.

@@ -72,6 +72,9 @@ class PlanarArmChecker : public ArmChecker {
   std::size_t dof() const override;
   bool isColliding(const double* q) override;
   std::array<double, 3> endEffector(const double* q) override;
+  /// MuJoCo's (CollisionChecker::endEffectorPose): pose goals are rare on planar arms, and
+  /// the native frames keep no site orientation. Not counted as a fallback.
+  EndEffectorPose endEffectorPose(const double* q) override;
   double clearance(const double* q) override;
   double sweepBound(std::size_t joint) const override;
   void jointClearance(const double* q, double horizon, double* radians) override;
