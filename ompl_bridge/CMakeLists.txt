@@ -5,6 +5,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/ompl_target.cmake)
 
 add_library(mpm_ompl_bridge STATIC
   src/end_effector_goal_region.cpp
+  src/spatial_goal_region.cpp
   src/joint_projection.cpp
   src/lattice_path_cost.cpp
   src/lattice_planner.cpp

@@ -14,6 +14,7 @@
 
 #include "mpm/bridge/end_effector_goal_region.h"
 #include "mpm/bridge/motion_validator.h"
+#include "mpm/bridge/spatial_goal_region.h"
 #include "mpm/bridge/state_space.h"
 #include "mpm/bridge/state_validity_checker.h"
 #include "mpm/lattice/lattice_planner.h"
@@ -279,6 +280,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   }
   const ob::Goal* goal = pdef_->getGoal().get();
   const auto* xy = dynamic_cast<const EndEffectorGoalRegion*>(goal);
+  const auto* spatial = dynamic_cast<const SpatialGoalRegion*>(goal);
   const auto* goal_state = dynamic_cast<const ob::GoalState*>(goal);
 
   // The checker every planner on the space asks: a lease of the space's own pool, or
@@ -293,14 +295,21 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
     checker_name_ = ours->checker().describe();
   } else {
     SpaceArmChecker::Kinematics kinematics;
+    SpaceArmChecker::PoseKinematics pose;
     if (xy != nullptr) kinematics = [xy](const double* q) { return xy->endEffector(q); };
-    space_checker = std::make_unique<SpaceArmChecker>(si_, std::move(kinematics));
+    if (spatial != nullptr) {
+      kinematics = [spatial](const double* q) { return spatial->pose(q).position; };
+      pose = [spatial](const double* q) { return spatial->pose(q); };
+    }
+    space_checker = std::make_unique<SpaceArmChecker>(si_, std::move(kinematics), std::move(pose));
     checker = space_checker.get();
     checker_name_ = "space validity checker";
   }
   ArmReach reach;
   if (xy != nullptr) {
     reach = xy->scene().reach();
+  } else if (spatial != nullptr) {
+    reach = spatial->scene().reach();
   } else if (ours != nullptr) {
     reach = ours->scene().reach();
   }
@@ -340,6 +349,8 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   const CostModel cost = CostModel::fromName(cost_model_, smoothness_);
   if (xy != nullptr) {
     task.goal = xy->goal();
+  } else if (spatial != nullptr) {
+    task.goal = spatial->goal();
   } else if (goal_state != nullptr) {
     exact_goal = goal_state->getState();
     if (!si_->satisfiesBounds(exact_goal)) {

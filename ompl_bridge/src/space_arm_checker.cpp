@@ -6,9 +6,11 @@
 
 namespace mpm::bridge {
 
-SpaceArmChecker::SpaceArmChecker(ompl::base::SpaceInformationPtr si, Kinematics kinematics)
+SpaceArmChecker::SpaceArmChecker(ompl::base::SpaceInformationPtr si, Kinematics kinematics,
+                                 PoseKinematics pose)
     : si_(std::move(si)),
       kinematics_(std::move(kinematics)),
+      pose_(std::move(pose)),
       dof_(jointRanges(*si_->getStateSpace()).size()),
       state_(si_->allocState()) {}
 
@@ -25,6 +27,11 @@ std::array<double, 3> SpaceArmChecker::endEffector(const double* q) {
     throw std::logic_error("SpaceArmChecker: no forward kinematics for this task");
   }
   return kinematics_(q);
+}
+
+EndEffectorPose SpaceArmChecker::endEffectorPose(const double* q) {
+  if (!pose_) throw std::logic_error("SpaceArmChecker: no end-effector poses for this task");
+  return pose_(q);
 }
 
 }  // namespace mpm::bridge

@@ -1,6 +1,7 @@
 add_executable(ompl_bridge_tests
   benchmark_test.cpp
   end_effector_goal_region_test.cpp
+  spatial_goal_region_test.cpp
   lattice_path_cost_test.cpp
   lattice_planner_test.cpp
   motion_validator_test.cpp

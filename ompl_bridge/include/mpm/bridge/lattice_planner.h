@@ -22,7 +22,7 @@
 //   lattice configuration within that joint-space distance of it), then a straight motion
 //   to the exact goal.
 // - EndEffectorGoalRegion: the lattice layer's xy goal, with its point, tolerance and
-//   admissible heuristic.
+//   admissible heuristic; SpatialGoalRegion likewise its position or pose goal.
 // - any other goal: its isSatisfied() as the goal test and heuristic 0 (Dijkstra).
 // An off-lattice start is snapped to the nearest lattice point and joined to it by a straight
 // motion; both joins are checked with si->checkMotion, and an invalid one fails the solve
