@@ -28,8 +28,8 @@
 #include "cli/scene_options.h"
 #include "cli/task_files.h"
 #include "commands.h"
-#include "mpm/bridge/end_effector_goal_region.h"
 #include "mpm/bridge/lattice_path_cost.h"
+#include "mpm/bridge/spatial_goal_region.h"
 #include "mpm/bridge/state_space.h"
 #include "mpm/bridge/state_validity_checker.h"
 #include "mpm/lattice/lattice.h"
@@ -208,11 +208,9 @@ int runBench(const std::vector<std::string>& argv) {
       ss->setStartAndGoalStates(start, goal);
       kind = "cfg";
     } else {
-      const auto& xy = std::get<EndEffectorGoal>(task.task.goal);
       ss->setStartState(start);
-      ss->setGoal(
-          std::make_shared<bridge::EndEffectorGoalRegion>(si, scene, xy.x, xy.y, xy.tolerance));
-      kind = "xy";
+      ss->setGoal(bridge::makeEndEffectorGoal(si, scene, task.task.goal));
+      kind = taskKind(task.task.goal);
     }
     ompl::tools::Benchmark benchmark(*ss, "task " + std::to_string(task.id));
     benchmark.addExperimentParameter("task_id", "INTEGER", std::to_string(task.id));

@@ -12,6 +12,7 @@
 #include "cli/scene_options.h"
 #include "commands.h"
 #include "mpm/lattice/lattice_planner.h"
+#include "mpm/lattice/spatial_goal.h"
 #include "mpm/mujoco/arm_checker_factory.h"
 #include "plan_json.h"
 
@@ -20,14 +21,18 @@ namespace {
 
 const char kUsage[] =
     "usage: mpm plan [scene options] --start a,b,... (--goal c,d,... | --goal-xy x,y\n"
-    "                [--goal-tolerance E]) [--planner astar|wastar|lazy-astar|arastar|\n"
+    "                [--goal-tolerance E] | --goal-xyz x,y,z [--goal-tolerance E] |\n"
+    "                --goal-pose x,y,z,qw,qx,qy,qz [--goal-tolerance E]\n"
+    "                [--orientation-tolerance R]) [--planner astar|wastar|lazy-astar|arastar|\n"
     "                lazy-arastar] [--weight W] [--initial-weight W] [--weight-step D]\n"
     "                [--units U] [--checks-per-step C] [--cost unit|smooth] [--smoothness c]\n"
     "                [--heuristic prefix|l1] [--escalate-after N] [--one-way] [--no-shortcut]\n"
     "                [--time-limit S] [--max-expansions N] [--memory-limit MB] [--json]\n"
     "                [--checker native|mujoco] [--path-out FILE]\n"
     "Plans on the lattice of joint angles (U steps per turn) from --start to a goal\n"
-    "configuration (--goal, radians) or an end-effector point (--goal-xy, metres).\n"
+    "configuration (--goal, radians), an end-effector point in the plane (--goal-xy,\n"
+    "metres) or in space (--goal-xyz), or a point and an orientation (--goal-pose: the\n"
+    "site's world quaternion w,x,y,z, normalised if not unit; zero or NaN is an error).\n"
     "Angles are snapped to the nearest lattice value.\n\n"
     "  --planner P           astar (default, w = 1), wastar (default w = 2), lazy-astar,\n"
     "                        arastar (ARA*: a first path at --initial-weight, then better\n"
@@ -59,7 +64,9 @@ const char kUsage[] =
     "  --no-shortcut         keep a WA* path as the search found it (default: shortcut it\n"
     "                        on the lattice, every move checked as the search checks them;\n"
     "                        A* paths are optimal and never shortcut)\n"
-    "  --goal-tolerance E    xy goal radius in metres (default 0.05)\n"
+    "  --goal-tolerance E    xy, xyz or pose goal radius in metres (default 0.05)\n"
+    "  --orientation-tolerance R  pose goal: the largest angle in radians of the rotation\n"
+    "                        from the site's orientation to the goal's (default 0.1)\n"
     "  --time-limit S        wall-clock seconds (default 60)\n"
     "  --max-expansions N    stop after N expansions\n"
     "  --memory-limit MB     stop the search (memory_limit) before the process would hold\n"
@@ -165,12 +172,73 @@ void printSummary(std::ostream& out, const LatticePlan& plan, const PlannerChoic
   }
 }
 
+// The one goal option given; a usage error if none or several are.
+const char* goalOption(const cli::Arguments& args) {
+  const char* given = nullptr;
+  int count = 0;
+  for (const char* option : {"goal", "goal-xy", "goal-xyz", "goal-pose"}) {
+    if (args.has(option)) {
+      given = option;
+      ++count;
+    }
+  }
+  if (count != 1) {
+    throw cli::UsageError("give exactly one of --goal, --goal-xy, --goal-xyz and --goal-pose");
+  }
+  return given;
+}
+
+Goal goalOf(const cli::Arguments& args, const std::string& option, const Lattice& lattice) {
+  if (option == "goal") return ConfigurationGoal{snapped(lattice, *args.numbers("goal"), "goal")};
+  const std::vector<double> v = *args.numbers(option);
+  const double tolerance =
+      args.number("goal-tolerance", EndEffectorGoal::kDefaultTolerance, 0.0, 1e3);
+  if (option == "goal-xy") {
+    if (v.size() != 2) throw cli::UsageError("--goal-xy takes two numbers: x,y");
+    return EndEffectorGoal{v[0], v[1], tolerance};
+  }
+  if (option == "goal-xyz") {
+    if (v.size() != 3) throw cli::UsageError("--goal-xyz takes three numbers: x,y,z");
+    return PositionGoal{v[0], v[1], v[2], tolerance};
+  }
+  if (v.size() != 7) throw cli::UsageError("--goal-pose takes seven numbers: x,y,z,qw,qx,qy,qz");
+  PoseGoal pose{
+      v[0],
+      v[1],
+      v[2],
+      tolerance,
+      {v[3], v[4], v[5], v[6]},
+      args.number("orientation-tolerance", PoseGoal::kDefaultOrientationTolerance, 0.0, M_PI)};
+  try {
+    return validated(pose, "--goal-pose " + *args.text("goal-pose"));
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(e.what());
+  }
+}
+
 int runPlan(const std::vector<std::string>& argv) {
-  std::set<std::string> valued = {"start",        "goal",           "goal-xy",    "goal-tolerance",
-                                  "planner",      "weight",         "units",      "checks-per-step",
-                                  "cost",         "smoothness",     "time-limit", "max-expansions",
-                                  "memory-limit", "path-out",       "heuristic",  "escalate-after",
-                                  "checker",      "initial-weight", "weight-step"};
+  std::set<std::string> valued = {"start",
+                                  "goal",
+                                  "goal-xy",
+                                  "goal-tolerance",
+                                  "goal-xyz",
+                                  "goal-pose",
+                                  "orientation-tolerance",
+                                  "planner",
+                                  "weight",
+                                  "units",
+                                  "checks-per-step",
+                                  "cost",
+                                  "smoothness",
+                                  "time-limit",
+                                  "max-expansions",
+                                  "memory-limit",
+                                  "path-out",
+                                  "heuristic",
+                                  "escalate-after",
+                                  "checker",
+                                  "initial-weight",
+                                  "weight-step"};
   for (const auto& n : cli::sceneOptionNames()) valued.insert(n);
   const cli::Arguments args(argv, valued, {"json", "no-shortcut", "one-way"});
 
@@ -198,11 +266,12 @@ int runPlan(const std::vector<std::string>& argv) {
   const long escalate_after =
       args.integer("escalate-after", static_cast<long>(PrefixEscalation{}.after), 0, 1L << 62);
   if (!args.has("start")) throw cli::UsageError("--start is required");
-  if (args.has("goal") == args.has("goal-xy")) {
-    throw cli::UsageError("give exactly one of --goal and --goal-xy");
+  const char* goal_option = goalOption(args);
+  if (args.has("goal-tolerance") && std::string(goal_option) == "goal") {
+    throw cli::UsageError("--goal-tolerance applies to --goal-xy, --goal-xyz and --goal-pose only");
   }
-  if (args.has("goal-tolerance") && !args.has("goal-xy")) {
-    throw cli::UsageError("--goal-tolerance applies to --goal-xy only");
+  if (args.has("orientation-tolerance") && std::string(goal_option) != "goal-pose") {
+    throw cli::UsageError("--orientation-tolerance applies to --goal-pose only");
   }
 
   const mujoco::CheckerKind checker_kind = cli::checkerKind(args);
@@ -212,14 +281,7 @@ int runPlan(const std::vector<std::string>& argv) {
   const Lattice lattice = cli::latticeOf(*scene, units);
   LatticeTask task;
   task.start = snapped(lattice, *args.numbers("start"), "start");
-  if (args.has("goal")) {
-    task.goal = ConfigurationGoal{snapped(lattice, *args.numbers("goal"), "goal")};
-  } else {
-    const auto xy = *args.numbers("goal-xy");
-    if (xy.size() != 2) throw cli::UsageError("--goal-xy takes two numbers: x,y");
-    task.goal = EndEffectorGoal{
-        xy[0], xy[1], args.number("goal-tolerance", EndEffectorGoal::kDefaultTolerance, 0.0, 1e3)};
-  }
+  task.goal = goalOf(args, goal_option, lattice);
 
   LatticePlannerOptions options;
   options.problem.checks_per_step = checks;
@@ -259,9 +321,8 @@ int runPlan(const std::vector<std::string>& argv) {
   if (plan.search.status == SearchStatus::kInvalidStart) {
     std::cerr << "mpm plan: --start " << *args.text("start") << ": " << plan.message << "\n";
   } else if (plan.search.status == SearchStatus::kInvalidGoal) {
-    const char* option = args.has("goal") ? "goal" : "goal-xy";
-    std::cerr << "mpm plan: --" << option << " " << *args.text(option) << ": " << plan.message
-              << "\n";
+    std::cerr << "mpm plan: --" << goal_option << " " << *args.text(goal_option) << ": "
+              << plan.message << "\n";
   }
   if (args.flag("json")) {
     std::cout << text;

@@ -97,10 +97,18 @@ nlohmann::ordered_json requestToJson(const std::string& scene, const std::string
   if (cost.kind() == CostModel::Kind::kSmooth) request["smoothness"] = cost.smoothness();
   if (const auto* g = std::get_if<ConfigurationGoal>(&task.goal)) {
     request["goal_units"] = g->config;
+  } else if (const auto* xy = std::get_if<EndEffectorGoal>(&task.goal)) {
+    request["goal_xy"] = {xy->x, xy->y};
+    request["goal_tolerance"] = xy->tolerance;
+  } else if (const auto* xyz = std::get_if<PositionGoal>(&task.goal)) {
+    request["goal_xyz"] = {xyz->x, xyz->y, xyz->z};
+    request["goal_tolerance"] = xyz->tolerance;
   } else {
-    const auto& xy = std::get<EndEffectorGoal>(task.goal);
-    request["goal_xy"] = {xy.x, xy.y};
-    request["goal_tolerance"] = xy.tolerance;
+    const auto& pose = std::get<PoseGoal>(task.goal);
+    const auto& q = pose.orientation;
+    request["goal_pose"] = {pose.x, pose.y, pose.z, q[0], q[1], q[2], q[3]};
+    request["goal_tolerance"] = pose.tolerance;
+    request["orientation_tolerance"] = pose.orientation_tolerance;
   }
   return request;
 }

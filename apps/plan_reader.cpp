@@ -12,6 +12,7 @@
 
 #include "cli/joint_values.h"
 #include "mpm/lattice/lattice.h"
+#include "mpm/lattice/spatial_goal.h"
 
 namespace mpm::apps {
 namespace {
@@ -68,6 +69,16 @@ class Reader {
  private:
   std::string name_;
 };
+
+// The goal as spatial_goal.h validates it, its errors as the reader's (file and field).
+template <class G>
+G checkedGoal(const Reader& r, const G& goal, const std::string& where) {
+  try {
+    return validated(goal, where);
+  } catch (const std::invalid_argument& e) {
+    r.fail(where, std::string("is not a goal: ") + e.what());
+  }
+}
 
 }  // namespace
 
@@ -131,8 +142,34 @@ PlanFile readPlanFile(const std::string& path) {
       goal.tolerance = r.number(request.at("goal_tolerance"), "request.goal_tolerance");
     }
     plan.goal_xy = goal;
+  } else if (request.contains("goal_xyz")) {
+    const auto p = r.row<std::vector<double>>(request.at("goal_xyz"), "request.goal_xyz", number);
+    if (p.size() != 3) r.fail("request.goal_xyz", "does not hold three numbers");
+    PositionGoal goal{p[0], p[1], p[2], PositionGoal::kDefaultTolerance};
+    if (request.contains("goal_tolerance")) {
+      goal.tolerance = r.number(request.at("goal_tolerance"), "request.goal_tolerance");
+    }
+    plan.goal_xyz = checkedGoal(r, goal, "request.goal_xyz");
+  } else if (request.contains("goal_pose")) {
+    const auto p = r.row<std::vector<double>>(request.at("goal_pose"), "request.goal_pose", number);
+    if (p.size() != 7) r.fail("request.goal_pose", "does not hold seven numbers x,y,z,qw,qx,qy,qz");
+    PoseGoal goal{p[0],
+                  p[1],
+                  p[2],
+                  PoseGoal::kDefaultTolerance,
+                  {p[3], p[4], p[5], p[6]},
+                  PoseGoal::kDefaultOrientationTolerance};
+    if (request.contains("goal_tolerance")) {
+      goal.tolerance = r.number(request.at("goal_tolerance"), "request.goal_tolerance");
+    }
+    if (request.contains("orientation_tolerance")) {
+      goal.orientation_tolerance =
+          r.number(request.at("orientation_tolerance"), "request.orientation_tolerance");
+    }
+    plan.goal_pose = checkedGoal(r, goal, "request.goal_pose");
   } else {
-    r.fail("request.goal_units", "is missing (and so is 'request.goal_xy')");
+    r.fail("request.goal_units",
+           "is missing (and so are 'request.goal_xy', 'request.goal_xyz' and 'request.goal_pose')");
   }
   if (!plan.path.empty() && plan.path.front().size() != plan.start_units.size()) {
     r.fail("path", "rows do not have as many values as 'request.start_units'");

@@ -21,6 +21,8 @@ struct PlanFile {
   LatticeConfig start_units;              ///< request.start_units
   std::optional<LatticeConfig> goal_units;
   std::optional<EndEffectorGoal> goal_xy;
+  std::optional<PositionGoal> goal_xyz;
+  std::optional<PoseGoal> goal_pose;  ///< its quaternion normalised
 };
 
 /// Throws std::runtime_error naming the file and the field on an unreadable file, bad JSON,

@@ -28,8 +28,8 @@
 #include "cli/scene_options.h"
 #include "cli/task_files.h"
 #include "cli/tool_main.h"
-#include "mpm/bridge/end_effector_goal_region.h"
 #include "mpm/bridge/motion_validator.h"
+#include "mpm/bridge/spatial_goal_region.h"
 #include "mpm/bridge/state_space.h"
 #include "mpm/mujoco/arm_checker_factory.h"
 
@@ -128,10 +128,8 @@ int run(const std::vector<std::string>& argv) {
                                  goal.get());
           ss.setStartAndGoalStates(start, goal);
         } else {
-          const auto& xy = std::get<EndEffectorGoal>(task.task.goal);
           ss.setStartState(start);
-          ss.setGoal(std::make_shared<bridge::EndEffectorGoalRegion>(s.si, scene, xy.x, xy.y,
-                                                                     xy.tolerance));
+          ss.setGoal(bridge::makeEndEffectorGoal(s.si, scene, task.task.goal));
         }
         ss.setPlanner(apps::makePlanner(specs.front(), s.si));
         ss.setup();

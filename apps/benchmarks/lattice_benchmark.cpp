@@ -126,7 +126,7 @@ int run(const std::vector<std::string>& argv) {
   } else {
     if (args.text("first")) throw cli::UsageError("--first: only with --tasks");
     TaskGeneratorOptions generate;
-    generate.xy = kind == "xy";
+    generate.kind = kind == "xy" ? GoalKind::kXy : GoalKind::kCfg;
     generate.count = count;
     generate.seed = seed;
     generate.solvable = true;

@@ -82,6 +82,10 @@ double numberArg(const char* name, const py::handle& v, double lo, double hi);
 /// goal_xy=(x, y) with goal_tolerance (None: EndEffectorGoal::kDefaultTolerance), checked
 /// as `--goal-xy` and `--goal-tolerance` are; ValueError otherwise.
 EndEffectorGoal goalXyArg(const py::object& goal_xy, const py::object& goal_tolerance);
+/// goal_xyz=(x, y, z) or goal_pose=(x, y, z, qw, qx, qy, qz), validated (spatial_goal.h):
+/// ValueError naming the argument otherwise.
+Goal spatialGoalArg(const py::object& goal_xyz, const py::object& goal_pose,
+                    const py::object& goal_tolerance, const py::object& orientation_tolerance);
 long integerArg(const char* name, const py::handle& v, long lo, long hi);
 
 /// An M x dof array of `rows`.

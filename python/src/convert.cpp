@@ -5,6 +5,7 @@
 
 #include "bindings.h"
 #include "cli/joint_values.h"
+#include "mpm/lattice/spatial_goal.h"
 
 namespace mpm::python {
 
@@ -160,6 +161,35 @@ long integerArg(const char* name, const py::handle& v, long lo, long hi) {
 
 py::object fromJson(const std::string& text) {
   return py::module_::import("json").attr("loads")(text);
+}
+
+Goal spatialGoalArg(const py::object& goal_xyz, const py::object& goal_pose,
+                    const py::object& goal_tolerance, const py::object& orientation_tolerance) {
+  const bool pose = !goal_pose.is_none();
+  const char* name = pose ? "goal_pose" : "goal_xyz";
+  const std::size_t count = pose ? 7 : 3;
+  std::vector<double> v;
+  try {
+    v = (pose ? goal_pose : goal_xyz).cast<std::vector<double>>();
+  } catch (const py::cast_error&) {
+  }
+  if (v.size() != count) {
+    throw py::value_error(std::string(name) +
+                          (pose ? ": expected seven numbers x, y, z, qw, qx, qy, qz"
+                                : ": expected three numbers x, y, z"));
+  }
+  const double tolerance = goal_tolerance.is_none()
+                               ? PositionGoal::kDefaultTolerance
+                               : numberArg("goal_tolerance", goal_tolerance, 0.0, 1e3);
+  try {
+    if (!pose) return validated(PositionGoal{v[0], v[1], v[2], tolerance}, name);
+    const double angle = orientation_tolerance.is_none()
+                             ? PoseGoal::kDefaultOrientationTolerance
+                             : numberArg("orientation_tolerance", orientation_tolerance, 0.0, M_PI);
+    return validated(PoseGoal{v[0], v[1], v[2], tolerance, {v[3], v[4], v[5], v[6]}, angle}, name);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
 }
 
 }  // namespace mpm::python

@@ -106,8 +106,9 @@ long optionalInteger(const char* name, const py::object& v, long fallback, long 
 }
 
 PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
-            const py::object& goal_xy, const py::object& goal_tolerance, const py::object& task,
-            const std::string& planner_name, const py::object& weight,
+            const py::object& goal_xy, const py::object& goal_xyz, const py::object& goal_pose,
+            const py::object& goal_tolerance, const py::object& orientation_tolerance,
+            const py::object& task, const std::string& planner_name, const py::object& weight,
             const py::object& initial_weight, const py::object& weight_step,
             const py::object& units_arg, int checks_per_step, const std::string& checker,
             const std::string& cost_name, const py::object& smoothness_arg,
@@ -157,9 +158,13 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
   const std::vector<JointRange> joints = scene.jointRanges();
 
   LatticeTask lattice_task;
+  const int goals =
+      !goal.is_none() + !goal_xy.is_none() + !goal_xyz.is_none() + !goal_pose.is_none();
   if (given) {
-    if (!start.is_none() || !goal.is_none() || !goal_xy.is_none() || !goal_tolerance.is_none()) {
-      throw py::value_error("give task, or start with goal or goal_xy, not both");
+    if (!start.is_none() || goals > 0 || !goal_tolerance.is_none() ||
+        !orientation_tolerance.is_none()) {
+      throw py::value_error(
+          "give task, or start with goal, goal_xy, goal_xyz or goal_pose, not both");
     }
     if (given->units != units) {
       throw py::value_error("units: " + std::to_string(units) + ", but the task's values are at " +
@@ -168,18 +173,24 @@ PyPlan plan(PyScene& self, const py::object& start, const py::object& goal,
     lattice_task = given->record.task;
   } else {
     if (start.is_none()) throw py::value_error("start is required");
-    if (goal.is_none() == goal_xy.is_none()) {
-      throw py::value_error("give exactly one of goal and goal_xy");
+    if (goals != 1) {
+      throw py::value_error("give exactly one of goal, goal_xy, goal_xyz and goal_pose");
     }
-    if (!goal_tolerance.is_none() && goal_xy.is_none()) {
-      throw py::value_error("goal_tolerance applies to goal_xy only");
+    if (!goal_tolerance.is_none() && !goal.is_none()) {
+      throw py::value_error("goal_tolerance applies to goal_xy, goal_xyz and goal_pose only");
+    }
+    if (!orientation_tolerance.is_none() && goal_pose.is_none()) {
+      throw py::value_error("orientation_tolerance applies to goal_pose only");
     }
     lattice_task.start = snapped(lattice, configuration(start, joints, "start"), "start");
     if (!goal.is_none()) {
       lattice_task.goal =
           ConfigurationGoal{snapped(lattice, configuration(goal, joints, "goal"), "goal")};
-    } else {
+    } else if (!goal_xy.is_none()) {
       lattice_task.goal = goalXyArg(goal_xy, goal_tolerance);
+    } else {
+      lattice_task.goal =
+          spatialGoalArg(goal_xyz, goal_pose, goal_tolerance, orientation_tolerance);
     }
   }
 
@@ -281,8 +292,9 @@ optimum, proven (A*, Lazy A*, and ARA* that reached weight 1).)doc")
 
   m.def("plan", &plan, py::arg("scene"), py::arg("start") = py::none(),
         py::arg("goal") = py::none(), py::kw_only(), py::arg("goal_xy") = py::none(),
-        py::arg("goal_tolerance") = py::none(), py::arg("task") = py::none(),
-        py::arg("planner") = "astar", py::arg("weight") = py::none(),
+        py::arg("goal_xyz") = py::none(), py::arg("goal_pose") = py::none(),
+        py::arg("goal_tolerance") = py::none(), py::arg("orientation_tolerance") = py::none(),
+        py::arg("task") = py::none(), py::arg("planner") = "astar", py::arg("weight") = py::none(),
         py::arg("initial_weight") = py::none(), py::arg("weight_step") = py::none(),
         py::arg("units") = py::none(), py::arg("checks_per_step") = Lattice::kDefaultChecksPerStep,
         py::arg("checker") = "native", py::arg("cost") = "unit", py::arg("smoothness") = py::none(),
@@ -294,6 +306,9 @@ optimum, proven (A*, Lazy A*, and ARA* that reached weight 1).)doc")
 
 start, goal: radians, snapped to the lattice (RuntimeWarning when a joint moves by more
 than 1e-6 rad); or goal_xy=(x, y) metres with goal_tolerance (default 0.05); or
+goal_xyz=(x, y, z) with goal_tolerance; or goal_pose=(x, y, z, qw, qx, qy, qz) (the site's
+world orientation, normalised; zero or NaN raises ValueError) with goal_tolerance and
+orientation_tolerance (radians, default 0.1); or
 task=an mpm.Task (its lattice values as they are, units from its set).
 planner: 'astar' (w = 1), 'wastar' (weight default 2), 'lazy-astar', 'arastar' or
 'lazy-arastar' (ARA*: initial_weight, default 3, lowered by weight_step, default 0.5, down

@@ -7,6 +7,7 @@
 #include "cli/output_file.h"
 #include "cli/scene_options.h"
 #include "cli/task_files.h"
+#include "mpm/lattice/spatial_goal.h"
 #include "mpm/tasks/task_generator.h"
 #include "signals.h"
 
@@ -82,11 +83,11 @@ TaskSetPtr generate(PyScene& self, const std::string& kind, int count, long seed
                     int hardest_of, int units, int checks_per_step, double goal_tolerance,
                     double search_weight, const std::string& checker) {
   // `mpm tasks`'s checks, with the arguments' names.
-  if (kind != "cfg" && kind != "xy") {
-    throw py::value_error("kind: expected cfg or xy, got '" + kind + "'");
+  if (kind != "cfg" && kind != "xy" && kind != "xyz" && kind != "pose") {
+    throw py::value_error("kind: expected cfg, xy, xyz or pose, got '" + kind + "'");
   }
   TaskGeneratorOptions options;
-  options.xy = kind == "xy";
+  options.kind = parseGoalKind(kind);
   options.count = static_cast<int>(integerIn("count", count, 1, 10000000));
   options.seed = static_cast<std::uint64_t>(integerIn("seed", seed, 0, 1L << 62));
   options.solvable = solvable;
@@ -104,8 +105,9 @@ TaskSetPtr generate(PyScene& self, const std::string& kind, int count, long seed
   }
   integerIn("units", units, 4, 1 << 16);
   if (units % 2) throw py::value_error("units: " + std::to_string(units) + " is not even");
-  if (options.xy && options.solvable && options.tolerance == 0.0) {
-    throw py::value_error("goal_tolerance: 0 with kind='xy', solvable=True: no task is solvable");
+  if (options.kind != GoalKind::kCfg && options.solvable && options.tolerance == 0.0) {
+    throw py::value_error("goal_tolerance: 0 with kind='" + kind +
+                          "', solvable=True: no task is solvable");
   }
   const mujoco::Scene& scene = self.scene();
   std::optional<Lattice> lattice;
@@ -156,14 +158,11 @@ TaskSetPtr generate(PyScene& self, const std::string& kind, int count, long seed
 void defineTasks(py::module_& m) {
   py::class_<PyTask>(m, "Task", R"doc(
 One task of a task set: start and goal are lattice values at `units` per turn (int64
-arrays); an xy task has goal_xy and tolerance instead of goal. Plan it with
+arrays); an xy task has goal_xy and tolerance instead of goal, an xyz task goal_xyz and
+tolerance, a pose task also goal_quat (w, x, y, z) and orientation_tolerance. Plan it with
 mpm.plan(scene, task=t).)doc")
       .def_property_readonly("id", [](const PyTask& t) { return t.record.id; })
-      .def_property_readonly(
-          "kind",
-          [](const PyTask& t) {
-            return std::holds_alternative<ConfigurationGoal>(t.record.task.goal) ? "cfg" : "xy";
-          })
+      .def_property_readonly("kind", [](const PyTask& t) { return taskKind(t.record.task.goal); })
       .def_property_readonly("units", [](const PyTask& t) { return t.units; })
       .def_property_readonly("start",
                              [](const PyTask& t) {
@@ -198,18 +197,41 @@ mpm.plan(scene, task=t).)doc")
                                if (!g) return py::none();
                                return py::make_tuple(g->x, g->y);
                              })
+      .def_property_readonly("goal_xyz",
+                             [](const PyTask& t) -> py::object {
+                               const auto p = spatialGoalPoint(t.record.task.goal);
+                               if (!p) return py::none();
+                               return py::make_tuple((*p)[0], (*p)[1], (*p)[2]);
+                             })
+      .def_property_readonly("goal_quat",
+                             [](const PyTask& t) -> py::object {
+                               const auto* g = std::get_if<PoseGoal>(&t.record.task.goal);
+                               if (!g) return py::none();
+                               const auto& q = g->orientation;
+                               return py::make_tuple(q[0], q[1], q[2], q[3]);
+                             })
       .def_property_readonly("tolerance",
                              [](const PyTask& t) -> py::object {
-                               const auto* g = std::get_if<EndEffectorGoal>(&t.record.task.goal);
+                               const Goal& goal = t.record.task.goal;
+                               if (const auto* g = std::get_if<EndEffectorGoal>(&goal))
+                                 return py::float_(g->tolerance);
+                               if (const auto* g = std::get_if<PositionGoal>(&goal))
+                                 return py::float_(g->tolerance);
+                               if (const auto* g = std::get_if<PoseGoal>(&goal))
+                                 return py::float_(g->tolerance);
+                               return py::none();
+                             })
+      .def_property_readonly("orientation_tolerance",
+                             [](const PyTask& t) -> py::object {
+                               const auto* g = std::get_if<PoseGoal>(&t.record.task.goal);
                                if (!g) return py::none();
-                               return py::float_(g->tolerance);
+                               return py::float_(g->orientation_tolerance);
                              })
       .def_property_readonly("optimal_cost", [](const PyTask& t) { return t.record.optimal_cost; })
       .def_property_readonly("astar_expansions",
                              [](const PyTask& t) { return t.record.astar_expansions; })
       .def("__repr__", [](const PyTask& t) {
-        return "<mpm.Task " + std::to_string(t.record.id) + " " +
-               (std::holds_alternative<ConfigurationGoal>(t.record.task.goal) ? "cfg" : "xy") +
+        return "<mpm.Task " + std::to_string(t.record.id) + " " + taskKind(t.record.task.goal) +
                " from " + formatConfig(t.record.task.start) + ">";
       });
 

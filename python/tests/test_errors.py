@@ -93,8 +93,8 @@ def test_out_of_range():
     (dict(heuristic="h2"), "heuristic: 'h2' is not prefix or l1"),
     (dict(time_limit=-1), "time_limit: -1 is outside"),
     (dict(max_expansions=0), "max_expansions: 0 is outside"),
-    (dict(goal_tolerance=0.1), "goal_tolerance applies to goal_xy only"),
-    (dict(goal_xy=(1, 1)), "give exactly one of goal and goal_xy"),
+    (dict(goal_tolerance=0.1), "goal_tolerance applies to goal_xy, goal_xyz and goal_pose only"),
+    (dict(goal_xy=(1, 1)), "give exactly one of goal, goal_xy, goal_xyz and goal_pose"),
 ])
 def test_bad_options(scene, kwargs, message):
     with pytest.raises(ValueError, match=message):
@@ -102,7 +102,7 @@ def test_bad_options(scene, kwargs, message):
 
 
 def test_task_and_configurations(scene, hard_tasks):
-    with pytest.raises(ValueError, match="give task, or start with goal or goal_xy, not both"):
+    with pytest.raises(ValueError, match="give task, or start with goal, goal_xy, goal_xyz or goal_pose, not both"):
         mpm.plan(scene, [0, 0], task=hard_tasks[0])
     with pytest.raises(ValueError, match="start is required"):
         mpm.plan(scene, goal=[0, 0])

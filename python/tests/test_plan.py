@@ -163,3 +163,41 @@ def test_arastar_reports_every_solution_down_to_the_optimum(scene, hard_tasks):
     assert anytime.request["initial_weight"] == 3
     with pytest.raises(ValueError, match="initial_weight and weight_step apply"):
         mpm.plan(scene, task=task, initial_weight=2)
+
+
+# A yaw-pitch-pitch arm (tests/support/spatial_arm.h), for position and pose goals.
+SPATIAL_ARM = """<mujoco><compiler angle="degree"/><worldbody>
+<body name="base" pos="0 0 0.1"><joint name="yaw" type="hinge" axis="0 0 1" limited="false"/>
+<geom type="capsule" size="0.03" fromto="0 0 0 0 0 0.2"/>
+<body name="upper" pos="0 0 0.2">
+<joint name="shoulder" type="hinge" axis="0 1 0" limited="true" range="-150 150"/>
+<geom type="capsule" size="0.03" fromto="0 0 0 0.3 0 0"/>
+<body name="fore" pos="0.3 0 0">
+<joint name="elbow" type="hinge" axis="0 1 0" limited="true" range="-150 150"/>
+<geom type="capsule" size="0.03" fromto="0 0 0 0.25 0 0"/>
+<site name="ee" pos="0.25 0 0.02" quat="0.9659258 0 0.2588190 0"/>
+</body></body></body></worldbody></mujoco>"""
+
+
+def test_position_and_pose_goals():
+    arm = mpm.Scene.from_string(SPATIAL_ARM)
+    target = arm.end_effector([0.5, 0.4, 0.9])
+    p = mpm.plan(arm, [0, 0, 0], goal_xyz=tuple(target), goal_tolerance=0.03, units=64,
+                 planner="wastar")
+    assert p.solved, p.message
+    end = arm.end_effector(p.path[-1])
+    assert math.dist(end, target) <= 0.03
+    assert p.request["goal_xyz"] == pytest.approx(list(target))
+    # A pose goal: the orientation at the same configuration, given unnormalised.
+    p = mpm.plan(arm, [0, 0, 0], goal_pose=(*target, 2.0, 0.0, 0.0, 0.0), units=64,
+                 goal_tolerance=0.05, orientation_tolerance=3.2 / 2, planner="wastar")
+    assert p.request["goal_pose"][3:] == [1.0, 0.0, 0.0, 0.0]
+    with pytest.raises(ValueError,
+                       match=r"goal_pose: the orientation quaternion \(0, 0, 0, 0\) is zero"):
+        mpm.plan(arm, [0, 0, 0], goal_pose=(*target, 0, 0, 0, 0))
+    with pytest.raises(ValueError, match="goal_xyz: expected three numbers"):
+        mpm.plan(arm, [0, 0, 0], goal_xyz=(1, 2))
+    with pytest.raises(ValueError, match="orientation_tolerance applies to goal_pose only"):
+        mpm.plan(arm, [0, 0, 0], goal_xyz=tuple(target), orientation_tolerance=0.1)
+    far = mpm.plan(arm, [0, 0, 0], goal_xyz=(0, 0, 5), units=64)
+    assert far.status == "invalid_goal" and "beyond the arm's reach" in far.message

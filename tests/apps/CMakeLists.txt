@@ -3,6 +3,7 @@ add_executable(apps_tests
   plan_command_test.cpp
   render_command_test.cpp
   replay_command_test.cpp
+  spatial_goals_command_test.cpp
   tasks_command_test.cpp)
 target_include_directories(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(apps_tests PRIVATE

@@ -41,7 +41,7 @@ TEST(TasksCommand, BadInputFailsWithoutWriting) {
     std::string message;
   };
   for (const Bad& b : std::vector<Bad>{
-           {"--kind joint --count 3", 2, "--kind: expected cfg or xy, got 'joint'"},
+           {"--kind joint --count 3", 2, "--kind: expected cfg, xy, xyz or pose, got 'joint'"},
            {"--kind cfg", 2, "--count is required"},
            {"--kind cfg --count 0", 2, "--count: 0 is outside"},
            {"--kind cfg --count 5 --hardest-of 3", 2, "--hardest-of 3 is smaller than --count 5"},

@@ -76,7 +76,14 @@ void BadInputFiles::writeAll() {
   write("tasks_malformed.json", R"({"format": "mpm-task-set", "version": 1, "scene": })");
   write("tasks_not_object.json", "[1, 2, 3]");
   write("tasks_empty.json", "");
-  write("tasks_version2.json", taskSet(2, cfg, 2));
+  write("tasks_version3.json", taskSet(2, cfg, 3));
+  write("tasks_xyz_version1.json",
+        taskSet(2, R"({"id": 0, "kind": "xyz", "start": [0, 0], "goal_xyz": [1, 0, 0.1]})"));
+  write("tasks_zero_quat.json",
+        taskSet(2,
+                R"({"id": 0, "kind": "pose", "start": [0, 0], "goal_xyz": [1, 0, 0.1], )"
+                R"("goal_quat": [0, 0, 0, 0]})",
+                2));
   write("tasks_3_joints.json",
         taskSet(3, R"({"id": 0, "kind": "cfg", "start": [0, 0, 0], "goal": [1, 1, 1]})"));
   write("tasks_short_start.json",

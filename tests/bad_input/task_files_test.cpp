@@ -23,8 +23,8 @@ INSTANTIATE_TEST_SUITE_P(
         bench("malformed", "tasks_malformed.json", {"{dir}/tasks_malformed.json: not valid JSON"}),
         bench("not_an_object", "tasks_not_object.json",
               {"{dir}/tasks_not_object.json: top level: expected an object"}),
-        bench("wrong_version", "tasks_version2.json",
-              {"{dir}/tasks_version2.json: version: this mpm reads version 1, got 2"}),
+        bench("wrong_version", "tasks_version3.json",
+              {"{dir}/tasks_version3.json: version: this mpm reads versions 1 to 2, got 3"}),
         bench("wrong_robot", "tasks_3_joints.json",
               {"{dir}/tasks_3_joints.json: scene.joints: the tasks are for an arm of 3 joints",
                "this scene's arm has 2"}),
@@ -34,8 +34,14 @@ INSTANTIATE_TEST_SUITE_P(
               {"{dir}/tasks_off_lattice.json: tasks[0].goal (task 7): joint 2 value 100000 is "
                "outside [-128, 128]"}),
         bench("unknown_kind", "tasks_bad_kind.json",
-              {"{dir}/tasks_bad_kind.json: tasks[0].kind: expected \"cfg\" or \"xy\", got "
-               "\"joint\""}),
+              {"{dir}/tasks_bad_kind.json: tasks[0].kind: expected \"cfg\", \"xy\", \"xyz\" or "
+               "\"pose\", got \"joint\""}),
+        bench("xyz_in_version_1", "tasks_xyz_version1.json",
+              {"{dir}/tasks_xyz_version1.json: tasks[0].kind: \"xyz\" tasks need version 2 of "
+               "the format, the file is version 1"}),
+        bench("zero_quaternion", "tasks_zero_quat.json",
+              {"{dir}/tasks_zero_quat.json: tasks[0].goal_quat: is zero, not an orientation: "
+               "[0,0,0,0]"}),
         bench("text_goal", "tasks_nan_goal.json",
               {"{dir}/tasks_nan_goal.json: tasks[0].goal_xy: expected a finite number, got "
                "\"nan\""}),

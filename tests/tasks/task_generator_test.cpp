@@ -21,7 +21,7 @@ TEST(TaskGenerator, SameSeedSameTasks) {
   for (bool xy : {false, true}) {
     test::ToyArm a = walledArm(), b = walledArm();
     TaskGeneratorOptions options;
-    options.xy = xy;
+    options.kind = xy ? GoalKind::kXy : GoalKind::kCfg;
     options.count = 20;
     options.seed = 42;
     options.solvable = true;
@@ -52,7 +52,7 @@ TEST(TaskGenerator, NoSolvableTaskIsAnError) {
   const Lattice lattice(16, test::toyJointRanges(2));
   test::ToyArm arm({1.0, 1.0}, {});
   TaskGeneratorOptions options;
-  options.xy = true;
+  options.kind = GoalKind::kXy;
   options.solvable = true;
   options.tolerance = 1e-9;
   options.count = 1;
@@ -73,7 +73,7 @@ TEST(TaskGenerator, SolvableKeepsOnlySolvableTasks) {
   for (bool xy : {false, true}) {
     test::ToyArm arm = walledArm();
     TaskGeneratorOptions options;
-    options.xy = xy;
+    options.kind = xy ? GoalKind::kXy : GoalKind::kCfg;
     options.count = 30;
     options.checks_per_step = 4;
     options.solvable = true;
@@ -134,6 +134,48 @@ TEST(TaskGenerator, HardestOfKeepsTheMostExpensive) {
   hardest.hardest_of = 3;
   EXPECT_THROW(generateTasks(lattice, arm, {arm.reachFromJoint(), {0, 0}}, hardest),
                std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mpm
+
+namespace mpm {
+namespace {
+
+// xyz goals are where the end effector is at a free configuration: on a planar toy arm
+// z = 0 and the point within the reach; solvable ones are solved; the same seed gives the
+// same set. Pose goals need a checker that knows orientations (the toy arm does not).
+TEST(TaskGenerator, PositionGoalsAreReachableSitePositions) {
+  const Lattice lattice(32, test::toyJointRanges(2));
+  test::ToyArm arm = walledArm();
+  const ArmReach reach{arm.reachFromJoint(), {0, 0}};
+  TaskGeneratorOptions options;
+  options.kind = GoalKind::kXyz;
+  options.count = 10;
+  options.seed = 3;
+  options.solvable = true;
+  options.tolerance = 0.1;
+  const auto tasks = generateTasks(lattice, arm, reach, options);
+  ASSERT_EQ(tasks.size(), 10u);
+  for (const TaskRecord& r : tasks) {
+    const auto& g = std::get<PositionGoal>(r.task.goal);
+    EXPECT_EQ(g.z, 0.0);
+    EXPECT_LE(std::hypot(g.x, g.y), reach.total() + 1e-12);
+    EXPECT_EQ(g.tolerance, 0.1);
+    EXPECT_TRUE(r.optimal_cost.has_value());
+  }
+  TaskSet a, b;
+  a.scene.joints = b.scene.joints = 2;
+  a.tasks = tasks;
+  b.tasks = generateTasks(lattice, arm, reach, options);
+  EXPECT_EQ(toJson(a), toJson(b));
+  options.kind = GoalKind::kPose;
+  options.solvable = false;
+  EXPECT_THROW(generateTasks(lattice, arm, reach, options), std::logic_error);
+  options.orientation_tolerance = -1.0;
+  EXPECT_THROW(generateTasks(lattice, arm, reach, options), std::invalid_argument);
+  EXPECT_EQ(parseGoalKind("pose"), GoalKind::kPose);
+  EXPECT_THROW(parseGoalKind("joint"), std::invalid_argument);
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ TEST(TaskSet, ErrorsNameTheFieldAndValue) {
   EXPECT_NE(errorOf(with("mpm-task-set", "other")).find("format: expected \"mpm-task-set\""),
             std::string::npos);
   EXPECT_NE(errorOf(with("\"version\": 1", "\"version\": 9"))
-                .find("version: this mpm reads version 1, got 9"),
+                .find("version: this mpm reads versions 1 to 2, got 9"),
             std::string::npos);
   EXPECT_NE(errorOf(with("\"joints\":2", "\"joints\":0")).find("scene.joints"), std::string::npos);
   EXPECT_NE(errorOf(with("\"units\":256", "\"units\":255"))
@@ -81,9 +81,10 @@ TEST(TaskSet, ErrorsNameTheFieldAndValue) {
   EXPECT_NE(errorOf(with("\"start\":[0,0]", "\"start\":[0,0.5]"))
                 .find("tasks[0].start: expected integers"),
             std::string::npos);
-  EXPECT_NE(errorOf(with("\"kind\":\"cfg\",\"start\"", "\"kind\":\"joint\",\"start\""))
-                .find("tasks[0].kind: expected \"cfg\" or \"xy\", got \"joint\""),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(with("\"kind\":\"cfg\",\"start\"", "\"kind\":\"joint\",\"start\""))
+          .find("tasks[0].kind: expected \"cfg\", \"xy\", \"xyz\" or \"pose\", got \"joint\""),
+      std::string::npos);
   EXPECT_NE(errorOf(with("\"goal\":[-57,21],", "")).find("tasks[0].goal: missing"),
             std::string::npos);
   EXPECT_NE(errorOf(with("-1.455884", "\"a\"")).find("tasks[1].goal_xy: expected a finite number"),
@@ -187,8 +188,9 @@ TEST_F(PaperImport, BadLinesNameTheLine) {
             std::string::npos);
   EXPECT_NE(errorOfFile("2\n").find("no tasks"), std::string::npos);
   // Found by fuzz/paper_tasks_fuzzer.cpp: converting it to int was undefined behaviour.
-  EXPECT_NE(errorOfFile("2\n9323599991 2 3 2 35").find("line 2: field 1: '9323599991' is out of range"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOfFile("2\n9323599991 2 3 2 35").find("line 2: field 1: '9323599991' is out of range"),
+      std::string::npos);
 }
 
 // The paper's own files, where the shared folder is beside the checkout.
@@ -199,6 +201,85 @@ TEST(PaperFiles, ImportWhenPresent) {
   EXPECT_EQ(importPaperTasks(dir + "/4_2-dof_pos_hard.scen", true).tasks.size(), 64u);
   EXPECT_EQ(importPaperTasks(dir + "/3-dof_hard.scen", false).tasks.size(), 100u);
   EXPECT_EQ(importPaperTasks(dir + "/4-dof_hard.scen", false).scene.joints, 4u);
+}
+
+}  // namespace
+}  // namespace mpm
+
+namespace mpm {
+namespace {
+
+TaskSet spatialSample() {
+  TaskSet set = sample();
+  set.scene.joints = 2;
+  TaskRecord c;
+  c.id = 2;
+  c.task = {{1, 2}, PositionGoal{0.3, -0.1, 0.4, 0.02}};
+  TaskRecord d;
+  d.id = 3;
+  d.task = {{3, 4}, PoseGoal{0.3, -0.1, 0.4, 0.05, {0.5, 0.5, 0.5, 0.5}, 0.2}};
+  set.tasks.push_back(c);
+  set.tasks.push_back(d);
+  return set;
+}
+
+TEST(TaskSet, PositionAndPoseTasksRoundTripAsVersion2) {
+  // Sets of cfg and xy tasks stay version 1; with xyz or pose tasks they are version 2.
+  EXPECT_NE(toJson(sample()).find("\"version\": 1,"), std::string::npos);
+  const std::string text = toJson(spatialSample());
+  EXPECT_NE(text.find("\"version\": 2,"), std::string::npos);
+  const TaskSet back = parseTaskSet(text, "t.json");
+  EXPECT_EQ(toJson(back), text);
+  const auto& xyz = std::get<PositionGoal>(back.tasks[2].task.goal);
+  EXPECT_EQ(xyz.z, 0.4);
+  EXPECT_EQ(xyz.tolerance, 0.02);
+  const auto& pose = std::get<PoseGoal>(back.tasks[3].task.goal);
+  EXPECT_EQ(pose.orientation, (std::array<double, 4>{0.5, 0.5, 0.5, 0.5}));
+  EXPECT_EQ(pose.orientation_tolerance, 0.2);
+  EXPECT_STREQ(taskKind(back.tasks[2].task.goal), "xyz");
+  EXPECT_STREQ(taskKind(back.tasks[3].task.goal), "pose");
+  // A non-unit quaternion is read as its direction.
+  const TaskSet scaled = parseTaskSet(
+      [&] {
+        std::string t = text;
+        return t.replace(t.find("[0.5,0.5,0.5,0.5]"), 17, "[1,1,1,1]");
+      }(),
+      "t.json");
+  EXPECT_EQ(std::get<PoseGoal>(scaled.tasks[3].task.goal).orientation,
+            (std::array<double, 4>{0.5, 0.5, 0.5, 0.5}));
+}
+
+TEST(TaskSet, MalformedSpatialTasksNameTheField) {
+  const std::string good = toJson(spatialSample());
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  EXPECT_NE(errorOf(with("\"version\": 2", "\"version\": 1"))
+                .find("tasks[2].kind: \"xyz\" tasks need version 2 of the format, the file is "
+                      "version 1"),
+            std::string::npos);
+  EXPECT_NE(errorOf(with("[0.5,0.5,0.5,0.5]", "[0,0,0,0]"))
+                .find("t.json: tasks[3].goal_quat: is zero, not an orientation: [0,0,0,0]"),
+            std::string::npos)
+      << errorOf(with("[0.5,0.5,0.5,0.5]", "[0,0,0,0]"));
+  EXPECT_NE(errorOf(with("[0.5,0.5,0.5,0.5]", "[0.5,0.5,0.5]"))
+                .find("tasks[3].goal_quat: expected [qw, qx, qy, qz], got [0.5,0.5,0.5]"),
+            std::string::npos);
+  EXPECT_NE(errorOf(with("[0.5,0.5,0.5,0.5]", "[0.5,\"nan\",0.5,0.5]"))
+                .find("tasks[3].goal_quat: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(errorOf(with("\"goal_xyz\":[0.3,-0.1,0.4],\"tolerance\":0.02", "\"tolerance\":0.02"))
+                .find("tasks[2].goal_xyz: missing"),
+            std::string::npos);
+  EXPECT_NE(errorOf(with("[0.3,-0.1,0.4],\"tolerance\":0.02", "[0.3,-0.1],\"tolerance\":0.02"))
+                .find("tasks[2].goal_xyz: expected [x, y, z], got [0.3,-0.1]"),
+            std::string::npos);
+  EXPECT_NE(errorOf(with("\"orientation_tolerance\":0.2", "\"orientation_tolerance\":-0.2"))
+                .find("tasks[3].orientation_tolerance: must be >= 0, got -0.2"),
+            std::string::npos);
 }
 
 }  // namespace

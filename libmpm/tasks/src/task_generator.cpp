@@ -21,9 +21,9 @@ constexpr int kMaxDraws = 1000000;
 /// scenes reject a few tasks in ten, so this never ends a run that would have finished.
 constexpr int kMaxUnsolvableInARow = 1000;
 
-[[noreturn]] void throwNoSolvableTask(bool xy, double tolerance) {
+[[noreturn]] void throwNoSolvableTask(GoalKind kind, double tolerance) {
   std::string why = "the scene may leave every start walled in";
-  if (xy) {
+  if (kind != GoalKind::kCfg) {
     why = "is the goal tolerance (" + std::to_string(tolerance) +
           " m) too small for any lattice configuration to reach?";
   }
@@ -45,7 +45,44 @@ LatticeConfig randomFreeConfig(std::mt19937_64& rng, const Lattice& lattice,
                            "touching the floor or a fixed geom, say)");
 }
 
+// A collision-free configuration drawn uniformly in the joints' continuous ranges.
+std::vector<double> randomFreeRadians(std::mt19937_64& rng, const Lattice& lattice,
+                                      ArmChecker& checker) {
+  std::vector<double> q(lattice.dof());
+  for (int draw = 0; draw < kMaxDraws; ++draw) {
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const JointRange& j = lattice.joint(i);
+      q[i] = j.wraps ? detail::uniformReal(rng, -M_PI, M_PI)
+                     : detail::uniformReal(rng, j.lower, j.upper);
+    }
+    if (!checker.isColliding(q.data())) return q;
+  }
+  throw std::runtime_error("no collision-free configuration in " + std::to_string(kMaxDraws) +
+                           " random draws: the arm seems to be in contact everywhere");
+}
+
 }  // namespace
+
+const char* goalKindName(GoalKind kind) {
+  switch (kind) {
+    case GoalKind::kCfg:
+      return "cfg";
+    case GoalKind::kXy:
+      return "xy";
+    case GoalKind::kXyz:
+      return "xyz";
+    case GoalKind::kPose:
+      return "pose";
+  }
+  return "?";
+}
+
+GoalKind parseGoalKind(const std::string& name) {
+  for (GoalKind k : {GoalKind::kCfg, GoalKind::kXy, GoalKind::kXyz, GoalKind::kPose}) {
+    if (name == goalKindName(k)) return k;
+  }
+  throw std::invalid_argument("expected cfg, xy, xyz or pose, got '" + name + "'");
+}
 
 std::vector<TaskRecord> generateTasks(const Lattice& lattice, ArmChecker& checker,
                                       const ArmReach& reach, const TaskGeneratorOptions& options) {
@@ -59,6 +96,9 @@ std::vector<TaskRecord> generateTasks(const Lattice& lattice, ArmChecker& checke
   }
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance)) {
     throw std::invalid_argument("the goal tolerance must be a finite number >= 0");
+  }
+  if (!(options.orientation_tolerance >= 0.0) || !std::isfinite(options.orientation_tolerance)) {
+    throw std::invalid_argument("the orientation tolerance must be a finite number >= 0");
   }
   if (!(options.search_weight >= 1.0) || !std::isfinite(options.search_weight)) {
     throw std::invalid_argument("the search weight must be a finite number >= 1");
@@ -88,12 +128,12 @@ std::vector<TaskRecord> generateTasks(const Lattice& lattice, ArmChecker& checke
   int unsolvable_in_a_row = 0;
   while (static_cast<int>(tasks.size()) < wanted) {
     if (unsolvable_in_a_row == kMaxUnsolvableInARow) {
-      throwNoSolvableTask(options.xy, options.tolerance);
+      throwNoSolvableTask(options.kind, options.tolerance);
     }
     ++unsolvable_in_a_row;  // until this draw is kept
     TaskRecord r;
     r.task.start = randomFreeConfig(rng, lattice, oracle);
-    if (options.xy) {
+    if (options.kind == GoalKind::kXy) {
       // Uniform in the disc the end effector can reach, by rejection from its square.
       double x, y;
       do {
@@ -101,10 +141,23 @@ std::vector<TaskRecord> generateTasks(const Lattice& lattice, ArmChecker& checke
         y = detail::uniformReal(rng, -radius, radius);
       } while (std::hypot(x, y) > radius);
       r.task.goal = EndEffectorGoal{reach.base[0] + x, reach.base[1] + y, options.tolerance};
-    } else {
+    } else if (options.kind == GoalKind::kCfg) {
       r.task.goal = ConfigurationGoal{randomFreeConfig(rng, lattice, oracle)};
+    } else {
+      // Where the site is at a free configuration: reachable, unlike a point drawn in the
+      // ball of the arm's reach, most of which a spatial arm's links cannot put it at.
+      const std::vector<double> q = randomFreeRadians(rng, lattice, checker);
+      if (options.kind == GoalKind::kXyz) {
+        const auto p = checker.endEffector(q.data());
+        r.task.goal = PositionGoal{p[0], p[1], p[2], options.tolerance};
+      } else {
+        const EndEffectorPose pose = checker.endEffectorPose(q.data());
+        const auto& p = pose.position;
+        r.task.goal = PoseGoal{
+            p[0], p[1], p[2], options.tolerance, pose.orientation, options.orientation_tolerance};
+      }
     }
-    if (solvable && !options.xy) {
+    if (solvable && options.kind == GoalKind::kCfg) {
       // Moves are undirected (an edge checks the same configurations both ways), so a
       // search from the goal that runs out of states proves the task unsolvable. Doing that
       // first, with a small budget, spares the forward search from exhausting the start's

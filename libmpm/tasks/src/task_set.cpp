@@ -1,10 +1,14 @@
 #include "mpm/tasks/task_set.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "mpm/lattice/spatial_goal.h"
 
 namespace mpm {
 namespace {
@@ -71,19 +75,78 @@ Json taskToJson(const TaskRecord& r) {
     t["kind"] = "cfg";
     t["start"] = r.task.start;
     t["goal"] = cfg->config;
-  } else {
-    const auto& xy = std::get<EndEffectorGoal>(r.task.goal);
+  } else if (const auto* xy = std::get_if<EndEffectorGoal>(&r.task.goal)) {
     t["kind"] = "xy";
     t["start"] = r.task.start;
-    t["goal_xy"] = {xy.x, xy.y};
-    t["tolerance"] = xy.tolerance;
+    t["goal_xy"] = {xy->x, xy->y};
+    t["tolerance"] = xy->tolerance;
+  } else if (const auto* xyz = std::get_if<PositionGoal>(&r.task.goal)) {
+    t["kind"] = "xyz";
+    t["start"] = r.task.start;
+    t["goal_xyz"] = {xyz->x, xyz->y, xyz->z};
+    t["tolerance"] = xyz->tolerance;
+  } else {
+    const auto& pose = std::get<PoseGoal>(r.task.goal);
+    t["kind"] = "pose";
+    t["start"] = r.task.start;
+    t["goal_xyz"] = {pose.x, pose.y, pose.z};
+    t["goal_quat"] = pose.orientation;
+    t["tolerance"] = pose.tolerance;
+    t["orientation_tolerance"] = pose.orientation_tolerance;
   }
   if (r.optimal_cost) t["optimal_cost"] = *r.optimal_cost;
   if (r.astar_expansions) t["astar_expansions"] = *r.astar_expansions;
   return t;
 }
 
+double tolerance(const Json& t, const char* key, double fallback, const std::string& name,
+                 const std::string& field) {
+  if (!t.contains(key)) return fallback;
+  const double v = finite(t[key], name, field);
+  if (v < 0) fail(name, field, "must be >= 0, got " + shown(t[key]));
+  return v;
+}
+
+// An "xyz" task's goal, or a "pose" task's (with goal_quat and orientation_tolerance).
+Goal spatialGoal(const Json& t, bool pose, const std::string& name, const std::string& where) {
+  const Json& p = member(t, "goal_xyz", name, where);
+  if (!p.is_array() || p.size() != 3) {
+    fail(name, where + ".goal_xyz", "expected [x, y, z], got " + shown(p));
+  }
+  const std::string field = where + ".goal_xyz";
+  const double x = finite(p[0], name, field), y = finite(p[1], name, field),
+               z = finite(p[2], name, field);
+  const double tol =
+      tolerance(t, "tolerance", PositionGoal::kDefaultTolerance, name, where + ".tolerance");
+  if (!pose) return PositionGoal{x, y, z, tol};
+  const Json& q = member(t, "goal_quat", name, where);
+  if (!q.is_array() || q.size() != 4) {
+    fail(name, where + ".goal_quat", "expected [qw, qx, qy, qz], got " + shown(q));
+  }
+  std::array<double, 4> quat{};
+  for (std::size_t k = 0; k < 4; ++k) quat[k] = finite(q[k], name, where + ".goal_quat");
+  PoseGoal goal{x,
+                y,
+                z,
+                tol,
+                quat,
+                tolerance(t, "orientation_tolerance", PoseGoal::kDefaultOrientationTolerance, name,
+                          where + ".orientation_tolerance")};
+  try {
+    return validated(goal, where);
+  } catch (const std::invalid_argument&) {
+    fail(name, where + ".goal_quat", "is zero, not an orientation: " + shown(q));
+  }
+}
+
 }  // namespace
+
+const char* taskKind(const Goal& goal) {
+  if (std::holds_alternative<ConfigurationGoal>(goal)) return "cfg";
+  if (std::holds_alternative<EndEffectorGoal>(goal)) return "xy";
+  if (std::holds_alternative<PositionGoal>(goal)) return "xyz";
+  return "pose";
+}
 
 std::string toJson(const TaskSet& set) {
   Json scene;
@@ -106,9 +169,16 @@ std::string toJson(const TaskSet& set) {
     gen["checks_per_step"] = g.checks_per_step;
     if (g.search_weight != 1.0) gen["search_weight"] = g.search_weight;
   }
-  std::string out = "{\n  \"format\": \"mpm-task-set\",\n  \"version\": " +
-                    std::to_string(TaskSet::kFormatVersion) + ",\n  \"scene\": " + scene.dump() +
-                    ",\n  \"generator\": " + gen.dump() + ",\n  \"tasks\": [";
+  // Version 1 where it suffices, so that an mpm that reads version 1 only still reads
+  // every set of cfg and xy tasks.
+  const bool spatial = std::any_of(set.tasks.begin(), set.tasks.end(), [](const TaskRecord& r) {
+    return std::holds_alternative<PositionGoal>(r.task.goal) ||
+           std::holds_alternative<PoseGoal>(r.task.goal);
+  });
+  const int version = spatial ? TaskSet::kFormatVersion : TaskSet::kPlanarFormatVersion;
+  std::string out =
+      "{\n  \"format\": \"mpm-task-set\",\n  \"version\": " + std::to_string(version) +
+      ",\n  \"scene\": " + scene.dump() + ",\n  \"generator\": " + gen.dump() + ",\n  \"tasks\": [";
   for (std::size_t i = 0; i < set.tasks.size(); ++i) {
     out += (i ? ",\n    " : "\n    ") + taskToJson(set.tasks[i]).dump();
   }
@@ -127,11 +197,13 @@ TaskSet parseTaskSet(const std::string& content, const std::string& name) {
     fail(name, "format", "expected \"mpm-task-set\", got " + shown(j["format"]));
   }
   const Json& version = member(j, "version", name, "");
-  if (!isInt(version) || version.get<int>() != TaskSet::kFormatVersion) {
+  if (!isInt(version) || version.get<int>() < TaskSet::kPlanarFormatVersion ||
+      version.get<int>() > TaskSet::kFormatVersion) {
     fail(name, "version",
-         "this mpm reads version " + std::to_string(TaskSet::kFormatVersion) + ", got " +
-             shown(version));
+         "this mpm reads versions " + std::to_string(TaskSet::kPlanarFormatVersion) + " to " +
+             std::to_string(TaskSet::kFormatVersion) + ", got " + shown(version));
   }
+  const int file_version = version.get<int>();
   TaskSet set;
   const Json& scene = member(j, "scene", name, "");
   const Json& joints = member(scene, "joints", name, "scene");
@@ -194,8 +266,15 @@ TaskSet parseTaskSet(const std::string& content, const std::string& name) {
           fail(name, where + ".tolerance", "must be >= 0, got " + shown(t["tolerance"]));
       }
       r.task.goal = g;
+    } else if ((kind == "xyz" || kind == "pose") && file_version >= 2) {
+      r.task.goal = spatialGoal(t, kind == "pose", name, where);
+    } else if (kind == "xyz" || kind == "pose") {
+      fail(name, where + ".kind",
+           "\"" + kind + "\" tasks need version 2 of the format, the file is version " +
+               std::to_string(file_version));
     } else {
-      fail(name, where + ".kind", "expected \"cfg\" or \"xy\", got " + shown(t["kind"]));
+      fail(name, where + ".kind",
+           "expected \"cfg\", \"xy\", \"xyz\" or \"pose\", got " + shown(t["kind"]));
     }
     if (t.contains("optimal_cost"))
       r.optimal_cost = finite(t["optimal_cost"], name, where + ".optimal_cost");

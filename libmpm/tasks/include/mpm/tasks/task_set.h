@@ -1,9 +1,10 @@
 #pragma once
 // Task sets: a versioned, human-readable JSON file of planning tasks for one robot, so that
-// benchmarks run the very same tasks on any machine. Format (version 1):
+// benchmarks run the very same tasks on any machine. Format (version 2; version 1 is the
+// same without the "xyz" and "pose" kinds):
 //
 //   {
-//     "format": "mpm-task-set", "version": 1,
+//     "format": "mpm-task-set", "version": 2,
 //     "scene": {"description": "robot 'scenes/robots/arm2.xml' + map '...'",
 //               "robot": "...", "map": "...", "scene": "...", "joints": 2, "units": 256},
 //     "generator": {"kind": "cfg", "count": 200, "seed": 1, "solvable": true,
@@ -12,11 +13,17 @@
 //       {"id": 0, "kind": "cfg", "start": [0, 0], "goal": [-57, 21],
 //        "optimal_cost": 570, "astar_expansions": 31532},
 //       {"id": 1, "kind": "xy", "start": [27, 102], "goal_xy": [-1.45, -1.03],
-//        "tolerance": 0.05}
+//        "tolerance": 0.05},
+//       {"id": 2, "kind": "xyz", "start": [0, 30, -12], "goal_xyz": [0.3, -0.1, 0.4],
+//        "tolerance": 0.05},
+//       {"id": 3, "kind": "pose", "start": [0, 30, -12], "goal_xyz": [0.3, -0.1, 0.4],
+//        "goal_quat": [1, 0, 0, 0], "tolerance": 0.05, "orientation_tolerance": 0.1}
 //     ]
 //   }
 //
 // Configurations are lattice values at `units` per turn. "optimal_cost" and
+// "goal_quat" is the site's world orientation (w, x, y, z; normalised when read), and
+// "orientation_tolerance" the largest angle (radians) from it. "optimal_cost" and
 // "astar_expansions" are present where known (A* at w = 1 on that scene at that resolution).
 
 #include <cstdint>
@@ -28,6 +35,9 @@
 #include "mpm/lattice/task.h"
 
 namespace mpm {
+
+/// The "kind" of a task with this goal: "cfg", "xy", "xyz" or "pose".
+const char* taskKind(const Goal& goal);
 
 /// A task file that cannot be read, does not parse, or does not fit the robot. The message
 /// names the file, the field and the value.
@@ -63,7 +73,10 @@ struct TaskGeneratorInfo {
 };
 
 struct TaskSet {
-  static constexpr int kFormatVersion = 1;
+  /// Version 2 adds the "xyz" and "pose" task kinds; sets of cfg and xy tasks alone are
+  /// written as version 1, which is version 2 without them. Both are read.
+  static constexpr int kFormatVersion = 2;
+  static constexpr int kPlanarFormatVersion = 1;
   TaskSetScene scene;
   TaskGeneratorInfo generator;
   std::vector<TaskRecord> tasks;
