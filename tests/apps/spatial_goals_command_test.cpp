@@ -27,7 +27,7 @@ class SpatialGoalsCommand : public ::testing::Test {
             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     std::ofstream(path("arm.xml"))
-        << yawPitchPitchArm(spatialSphere("ball", 0.25, 0.2, 0.35, 0.08));
+        << goalArm3(spatialSphere("ball", 0.25, 0.2, 0.35, 0.08));
     scene_ = "--scene " + path("arm.xml") + " --units 32";
   }
   void TearDown() override { fs::remove_all(dir_); }

@@ -83,7 +83,7 @@ class SpatialGoals : public test::MujocoTest {};
 
 TEST_F(SpatialGoals, EndEffectorPoseIsMujocosSite) {
   std::mt19937 rng(5);
-  for (const std::string& xml : {test::yawPitchPitchArm(), test::wristArm()}) {
+  for (const std::string& xml : {test::goalArm3(), test::goalArm5()}) {
     const auto scene = Scene::load(SceneSource::fromString(xml));
     CollisionChecker checker(scene);
     RawKinematics kinematics(scene);
@@ -219,8 +219,8 @@ void expectAdmissibleAndConsistent(const SmallWorld& w, const Goal& goal, bool p
 
 TEST_F(SpatialGoals, PositionHeuristicsAreAdmissibleAndConsistent) {
   std::mt19937 rng(11);
-  for (const auto& [xml, units] : {std::pair{test::yawPitchPitchArm(someObstacles()), 32},
-                                   std::pair{test::wristArm(someObstacles()), 8}}) {
+  for (const auto& [xml, units] : {std::pair{test::goalArm3(someObstacles()), 32},
+                                   std::pair{test::goalArm5(someObstacles()), 8}}) {
     const SmallWorld w = smallWorld(xml, units);
     CollisionChecker checker(w.scene);
     for (int trial = 0; trial < 2; ++trial) {
@@ -237,8 +237,8 @@ TEST_F(SpatialGoals, PositionHeuristicsAreAdmissibleAndConsistent) {
 
 TEST_F(SpatialGoals, PoseHeuristicIsAdmissibleAndConsistent) {
   std::mt19937 rng(12);
-  for (const auto& [xml, units] : {std::pair{test::yawPitchPitchArm(someObstacles()), 32},
-                                   std::pair{test::wristArm(someObstacles()), 8}}) {
+  for (const auto& [xml, units] : {std::pair{test::goalArm3(someObstacles()), 32},
+                                   std::pair{test::goalArm5(someObstacles()), 8}}) {
     const SmallWorld w = smallWorld(xml, units);
     CollisionChecker checker(w.scene);
     for (int trial = 0; trial < 2; ++trial) {
@@ -263,8 +263,8 @@ TEST_F(SpatialGoals, PoseHeuristicIsAdmissibleAndConsistent) {
 
 TEST_F(SpatialGoals, PlannedPathsReachTheGoalAndReplayFree) {
   // The 3-joint arm at 64 units, position and pose goals; the wrist arm at 16, positions.
-  for (const auto& [xml, units] : {std::pair{test::yawPitchPitchArm(someObstacles()), 64},
-                                   std::pair{test::wristArm(someObstacles()), 16}}) {
+  for (const auto& [xml, units] : {std::pair{test::goalArm3(someObstacles()), 64},
+                                   std::pair{test::goalArm5(someObstacles()), 16}}) {
     const auto scene = Scene::load(SceneSource::fromString(xml));
     CollisionChecker checker(scene);
     RawKinematics kinematics(scene);
@@ -310,7 +310,7 @@ TEST_F(SpatialGoals, PlannedPathsReachTheGoalAndReplayFree) {
 // Bad input.
 
 TEST_F(SpatialGoals, GoalsOutOfReachAreAnOutcome) {
-  const auto scene = Scene::load(SceneSource::fromString(test::yawPitchPitchArm()));
+  const auto scene = Scene::load(SceneSource::fromString(test::goalArm3()));
   CollisionChecker checker(scene);
   const Lattice lattice(32, scene->jointRanges());
   LatticeTask task;
@@ -322,7 +322,7 @@ TEST_F(SpatialGoals, GoalsOutOfReachAreAnOutcome) {
 }
 
 TEST_F(SpatialGoals, MalformedGoalsThrowNamingTheField) {
-  const auto scene = Scene::load(SceneSource::fromString(test::yawPitchPitchArm()));
+  const auto scene = Scene::load(SceneSource::fromString(test::goalArm3()));
   CollisionChecker checker(scene);
   const Lattice lattice(32, scene->jointRanges());
   auto message = [&](const Goal& goal) {

@@ -100,7 +100,7 @@ class SpatialGoalRegionTest : public test::BridgeTest {
 };
 
 TEST_F(SpatialGoalRegionTest, TheRegionTestIsMujocosSiteAgainstTheGoal) {
-  const auto scene = inlineScene(mpm::test::wristArm());
+  const auto scene = inlineScene(mpm::test::goalArm5());
   const auto si = makeSpaceInformation(scene);
   const PoseGoal goal = poseAt(*scene, {0.3, 0.4, -0.8, 0.5, 0.6}, 0.05, 0.2);
   SpatialGoalRegion pose(si, scene, goal);
@@ -131,7 +131,7 @@ TEST_F(SpatialGoalRegionTest, TheRegionTestIsMujocosSiteAgainstTheGoal) {
 }
 
 TEST_F(SpatialGoalRegionTest, SamplesAreValidInBoundsInTheRegionAndFollowTheSeed) {
-  const auto scene = inlineScene(mpm::test::wristArm(obstacles()));
+  const auto scene = inlineScene(mpm::test::goalArm5(obstacles()));
   const auto si = makeSpaceInformation(scene);
   const PoseGoal goal = poseAt(*scene, {1.0, 0.5, -1.0, 0.3, 0.8}, 0.02, 0.1);
   auto draw = [&](bool with_orientation) {
@@ -152,7 +152,7 @@ TEST_F(SpatialGoalRegionTest, SamplesAreValidInBoundsInTheRegionAndFollowTheSeed
 }
 
 TEST_F(SpatialGoalRegionTest, OutOfReachCannotSampleAndBadGoalsThrow) {
-  const auto scene = inlineScene(mpm::test::yawPitchPitchArm());
+  const auto scene = inlineScene(mpm::test::goalArm3());
   const auto si = makeSpaceInformation(scene);
   SpatialGoalRegion far(si, scene, PositionGoal{0.0, 0.0, 3.0, 0.05});
   EXPECT_FALSE(far.isReachable());
@@ -180,7 +180,7 @@ class SpatialPlanning : public SpatialGoalRegionTest,
 
 TEST_P(SpatialPlanning, ReachesTheGoalAndReplaysFree) {
   const PlannerCase c = GetParam();
-  const auto scene = inlineScene(mpm::test::yawPitchPitchArm(obstacles()));
+  const auto scene = inlineScene(mpm::test::goalArm3(obstacles()));
   const auto si = makeSpaceInformation(scene, 8, 64);
   const std::vector<double> start = {0.0, 0.3, 0.3};
   const PoseGoal goal = poseAt(*scene, {2.0, -0.6, 1.2}, 0.05, 0.2);

@@ -1,8 +1,9 @@
 #pragma once
 // Inline MJCF of small spatial arms for goal and kinematics tests: a yaw-pitch-pitch arm
-// (3 joints) and one with a wrist (yaw, pitch, pitch, roll, pitch: 5 joints), links of
+// (goalArm3, 3 joints; unlike yaw_pitch_arm.h's picture arm its site is turned) and one
+// with a wrist (goalArm5: yaw, pitch, pitch, roll, pitch), links of
 // radius 0.03 rising from a base at z = 0.1, site "ee" off the last axis so that its
-// orientation depends on every joint. Obstacles are spheres and boxes anywhere in 3D.
+// orientation depends on every joint. Obstacles: any geoms (spatialSphere).
 
 #include <sstream>
 #include <string>
@@ -18,7 +19,7 @@ inline std::string spatialSphere(const std::string& name, double x, double y, do
 }
 
 /// 3 joints: yaw about z (unlimited), then two pitches about y (limited to +-150 degrees).
-inline std::string yawPitchPitchArm(const std::string& obstacles = "") {
+inline std::string goalArm3(const std::string& obstacles = "") {
   std::ostringstream xml;
   xml << "<mujoco model=\"ypp\"><compiler angle=\"degree\"/><worldbody>" << obstacles
       << "<body name=\"base\" pos=\"0 0 0.1\">"
@@ -38,7 +39,7 @@ inline std::string yawPitchPitchArm(const std::string& obstacles = "") {
 }
 
 /// 5 joints: the arm above with a roll about the forearm (x) and a wrist pitch.
-inline std::string wristArm(const std::string& obstacles = "") {
+inline std::string goalArm5(const std::string& obstacles = "") {
   std::ostringstream xml;
   xml << "<mujoco model=\"wrist\"><compiler angle=\"degree\"/><worldbody>" << obstacles
       << "<body name=\"base\" pos=\"0 0 0.1\">"

@@ -1,6 +1,7 @@
 #include "mpm/lattice/lattice_planner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -122,6 +123,142 @@ SearchResult searchBothWays(const SearchDirection& forward, const SearchDirectio
   }
 }
 
+/// Whether searchWithEscalation would start over with a wider prefix heuristic (and so
+/// runs its first search to `escalation.after` expansions only).
+bool canWiden(LatticeProblem& problem, const SearchOptions& options,
+              const PrefixEscalation& escalation) {
+  const std::size_t joints = problem.prefixDistance() ? problem.prefixDistance()->joints() : 0;
+  return escalation.after > 0 && escalation.after < options.max_expansions &&
+         problem.prefixDistance() &&
+         PrefixDistance::jointsFor(problem.lattice(), escalation.cells) > joints;
+}
+
+bool searchesBothWays(LatticeProblem& problem, const PrefixEscalation& escalation,
+                      const BackwardFactory& backward) {
+  const bool both = escalation.both_directions && backward && problem.isReversible();
+  if (both && (escalation.turn == 0 || escalation.fair_share == 0)) {
+    throw std::invalid_argument("PrefixEscalation: turn and fair_share must be >= 1, got " +
+                                std::to_string(escalation.turn) + " and " +
+                                std::to_string(escalation.fair_share));
+  }
+  return both;
+}
+
+/// The run after the restart: the forward problem's prefix heuristic widened already, and
+/// the search from the goal, if `backward` is given, made and widened here (and lent the
+/// stop while this lives). Searches run one after another (ARA* asks for two) share them.
+class WidenedSearch {
+ public:
+  WidenedSearch(const SearchDirection& forward, const PrefixEscalation& escalation,
+                const std::function<bool()>& stop, const BackwardFactory& backward)
+      : forward_(forward), escalation_(escalation) {
+    if (!backward) return;
+    back_.emplace(backward());
+    back_stop_.emplace(back_->problem, stop);
+    back_->problem.widenPrefixHeuristic(escalation.cells);
+    // Its distance to the start covers the cells the distance to the goal has checked.
+    forward.problem.sharePrefixChecks(back_->problem);
+  }
+
+  SearchResult run(const SearchOptions& options, std::uint64_t budget, EscalationOutcome* outcome) {
+    if (back_) return searchBothWays(forward_, *back_, options, escalation_, budget, outcome);
+    SearchOptions second = options;
+    second.max_expansions = budget;
+    return bestFirstSearch(forward_.searched, forward_.start, second);
+  }
+
+ private:
+  const SearchDirection& forward_;
+  const PrefixEscalation& escalation_;
+  std::optional<SearchDirection> back_;
+  std::optional<HeuristicStop> back_stop_;  // released before back_'s problem
+};
+
+/// ARA* under the escalation: the iterations run with the problem's prefix heuristic for
+/// `escalation.after` expansions, as A*'s first run does. A task they have not ended by then
+/// is hard, and goes on as A*'s second run (the wider prefix heuristic, both ways), whose
+/// optimum, proven, is the last solution: ARA* started over at a weight would have to pay
+/// its weighted iterations again before the proof. If the iterations had not found a path
+/// yet, a Weighted A* at the initial weight with the wider heuristic, both ways, finds one
+/// first, to keep while the proof runs.
+AnytimeResult anytimeWithEscalation(const SearchDirection& forward, const AnytimeOptions& anytime,
+                                    const PrefixEscalation& escalation,
+                                    const AnytimeCallback& on_solution,
+                                    const std::function<void()>& on_restart,
+                                    const BackwardFactory& backward, EscalationOutcome* outcome) {
+  const auto begin = std::chrono::steady_clock::now();
+  LatticeProblem& problem = forward.problem;
+  // As searchWithEscalation: the limits reach the heuristic's own searches too.
+  const std::function<bool()> stop = stopOrDeadline(anytime.search, 1);
+  const HeuristicStop forward_stop(problem, stop);
+  const bool widen = canWiden(problem, anytime.search, escalation);
+  const bool both = widen && searchesBothWays(problem, escalation, backward);
+  AnytimeOptions first = anytime;
+  if (widen) first.search.max_expansions = escalation.after;
+  AnytimeResult result = anytimeSearch(forward.searched, forward.start, first, on_solution);
+  if (!widen || result.ended != SearchStatus::kExpansionLimit) return result;
+  if (stop()) {
+    result.ended = SearchStatus::kTimeout;
+    if (result.solutions.empty()) result.search.status = SearchStatus::kTimeout;
+    return result;
+  }
+  if (!problem.widenPrefixHeuristic(escalation.cells)) return result;
+  if (outcome) outcome->escalated = true;
+  if (on_restart) on_restart();
+  WidenedSearch widened(forward, escalation, stop, both ? backward : BackwardFactory{});
+
+  std::uint64_t memory = result.search.stats.memory_bytes;
+  bool answer_backward = false;
+  auto run = [&](double weight) {
+    SearchOptions options = anytime.search;
+    options.weight = weight;
+    EscalationOutcome way;
+    const SearchResult searched =
+        widened.run(options, anytime.search.max_expansions - result.search.stats.expansions, &way);
+    memory = std::max(memory, searched.stats.memory_bytes);
+    addRun(result.search.stats, searched.stats);
+    result.search.stats.memory_bytes = memory;
+    result.weight = weight;
+    if (searched.status == SearchStatus::kSolved) {
+      AnytimeSolution solution;
+      solution.weight = weight;
+      solution.bound = weight;
+      solution.path = searched.path;
+      solution.cost = searched.cost;
+      // No dearer than the last: the optimum may equal it but for rounding, and a weighted
+      // path need not undercut the iterations' (none here, but the rule is the same).
+      if (!result.solutions.empty() && result.solutions.back().cost <= searched.cost) {
+        solution.path = result.solutions.back().path;
+        solution.cost = result.solutions.back().cost;
+      } else {
+        answer_backward = way.backward;
+      }
+      solution.proven_optimal = weight == 1.0;
+      if (solution.proven_optimal) solution.bound = 1.0;
+      solution.expansions = result.search.stats.expansions;
+      solution.time_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin)
+              .count();
+      result.solutions.push_back(solution);
+      if (on_solution) on_solution(result.solutions.back());
+      result.proven_optimal = solution.proven_optimal;
+      result.search.path = solution.path;
+      result.search.cost = solution.cost;
+    }
+    return searched.status;
+  };
+  SearchStatus status = SearchStatus::kSolved;
+  if (result.solutions.empty() && anytime.initial_weight > 1.0) {
+    status = run(anytime.initial_weight);
+    if (status == SearchStatus::kSolved && stop()) status = SearchStatus::kTimeout;
+  }
+  if (status == SearchStatus::kSolved) status = run(1.0);
+  result.ended = status;
+  result.search.status = result.solutions.empty() ? status : SearchStatus::kSolved;
+  if (outcome) outcome->backward = answer_backward;
+  return result;
+}
+
 }  // namespace
 
 SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOptions& options,
@@ -136,17 +273,10 @@ SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOp
   // is read at every poll.
   const std::function<bool()> stop = stopOrDeadline(options, 1);
   const HeuristicStop forward_stop(problem, stop);
-  const std::size_t joints = problem.prefixDistance() ? problem.prefixDistance()->joints() : 0;
-  const bool can_widen = escalation.after > 0 && escalation.after < options.max_expansions &&
-                         problem.prefixDistance() &&
-                         PrefixDistance::jointsFor(problem.lattice(), escalation.cells) > joints;
-  if (!can_widen) return bestFirstSearch(forward.searched, forward.start, options);
-  const bool both = escalation.both_directions && backward && problem.isReversible();
-  if (both && (escalation.turn == 0 || escalation.fair_share == 0)) {
-    throw std::invalid_argument("PrefixEscalation: turn and fair_share must be >= 1, got " +
-                                std::to_string(escalation.turn) + " and " +
-                                std::to_string(escalation.fair_share));
+  if (!canWiden(problem, options, escalation)) {
+    return bestFirstSearch(forward.searched, forward.start, options);
   }
+  const bool both = searchesBothWays(problem, escalation, backward);
 
   SearchOptions first = options;
   first.max_expansions = escalation.after;
@@ -164,18 +294,8 @@ SearchResult searchWithEscalation(const SearchDirection& forward, const SearchOp
   if (on_restart) on_restart();
   const std::uint64_t budget = options.max_expansions - result.stats.expansions;
   const SearchStats before = result.stats;
-  if (both) {
-    const SearchDirection back = backward();
-    const HeuristicStop backward_stop(back.problem, stop);
-    back.problem.widenPrefixHeuristic(escalation.cells);
-    // Its distance to the start covers the cells the distance to the goal has checked.
-    problem.sharePrefixChecks(back.problem);
-    result = searchBothWays(forward, back, options, escalation, budget, outcome);
-  } else {
-    SearchOptions second = options;
-    second.max_expansions = budget;
-    result = bestFirstSearch(forward.searched, forward.start, second);
-  }
+  WidenedSearch widened(forward, escalation, stop, both ? backward : BackwardFactory{});
+  result = widened.run(options, budget, outcome);
   addRun(result.stats, before);
   return result;
 }
@@ -295,8 +415,6 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     anytime.initial_weight = options.anytime.initial_weight;
     anytime.weight_step = options.anytime.weight_step;
     anytime.search = options.search;
-    // As searchWithEscalation: the limits reach the heuristic's own searches too.
-    const HeuristicStop heuristic_stop(problem, stopOrDeadline(options.search, 1));
     AnytimeCallback on_solution;
     if (hooks.on_solution) {
       on_solution = [&](const AnytimeSolution& solution) {
@@ -305,7 +423,9 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
         hooks.on_solution(solution, path);
       };
     }
-    AnytimeResult result = anytimeSearch(*searched, plan.start_key, anytime, on_solution);
+    AnytimeResult result =
+        anytimeWithEscalation({problem, *searched, plan.start_key}, anytime, escalation,
+                              on_solution, on_restart, backward, &outcome);
     plan.search = std::move(result.search);
     plan.solutions = std::move(result.solutions);
     plan.proven_optimal = result.proven_optimal;
