@@ -159,10 +159,11 @@ FINAL_COST_SLACK = 1e-5
 def load_anytime(db):
     """Every run's best cost as a step function of time, relative to its task's reference.
 
-    A run's steps are its progress samples with a best cost (OMPL logs "inf", no solution
-    yet, as NULL), then, for a solved run, its final cost (runs.lattice_cost) at its final
-    time: a lattice planner that ends in milliseconds, before the first progress sample, has
-    only that. Costs are in lattice units: the lattice planners (the runs with
+    A lattice planner's steps are the paths it published (runs.published_solutions, exact
+    times). Any other run's are its progress samples with a best cost (OMPL logs "inf", no
+    solution yet, as NULL), then, for a solved run, its final cost (runs.lattice_cost) at its
+    final time; those times are rounded up to the progress grid (mpm bench
+    --progress-period). Costs are in lattice units: the lattice planners (the runs with
     "expansions") log theirs so; the others log the path-length objective's radians.
     The reference is the experiment's optimal_cost, else the least cost any run reached on
     the task. Returns a list of task sets, each a dict with name, planners (in the order
@@ -178,12 +179,13 @@ def load_anytime(db):
     run_cols, exp_cols = columns(cur, "runs"), columns(cur, "experiments")
     pick = lambda cols, table, col: "%s.%s" % (table, col) if col in cols else "NULL"
     rows = cur.execute(
-        "SELECT r.id, p.name, e.id, %s, %s, %s, e.timelimit, r.time, r.solved, %s, %s "
+        "SELECT r.id, p.name, e.id, %s, %s, %s, e.timelimit, r.time, r.solved, %s, %s, %s "
         "FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
         "JOIN experiments e ON r.experimentid = e.id ORDER BY p.id, e.id, r.id" % (
             pick(exp_cols, "e", "tasks_file"), pick(exp_cols, "e", "optimal_cost"),
             pick(exp_cols, "e", "units"), pick(run_cols, "r", "lattice_cost"),
-            pick(run_cols, "r", "expansions"))).fetchall()
+            pick(run_cols, "r", "expansions"),
+            pick(run_cols, "r", "published_solutions"))).fetchall()
     samples = {}
     for runid, time, cost in cur.execute(
             "SELECT runid, time, best_cost FROM progress WHERE best_cost IS NOT NULL "
@@ -193,9 +195,13 @@ def load_anytime(db):
 
     runs = []
     for (runid, planner, exp, tasks_file, optimal, units, limit, time, solved, final,
-         expansions) in rows:
+         expansions, published) in rows:
         scale = 1.0 if expansions is not None or not units else units / (2.0 * math.pi)
         steps = sorted((t, c * scale) for t, c in samples.get(runid, []))
+        if published:
+            # The lattice planner's own log of every path it published, at exact times.
+            steps = published_steps(published)
+            final = None
         # The sampling planners' lattice_cost is OMPL's "solution length", logged to 6
         # significant digits: within that of a sample before it, it is that sample's cost.
         earlier = [c for t, c in steps if t <= (time or 0.0)]
@@ -235,6 +241,15 @@ def load_anytime(db):
         ref = reference[r["exp"]]
         g["runs"][r["planner"]].append(dict(steps=[(t, c / ref) for t, c in r["steps"]]))
     return list(sets.values())
+
+
+def published_steps(text):
+    """The run property published_solutions, "t:c;t:c" (seconds, lattice cost), as steps."""
+    steps = []
+    for item in text.split(";"):
+        t, c = item.split(":")
+        steps.append((float(t), float(c)))
+    return sorted(steps)
 
 
 def value_at(steps, t):

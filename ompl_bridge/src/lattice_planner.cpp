@@ -27,6 +27,10 @@ namespace ob = ompl::base;
 
 namespace {
 
+double secondsSince(std::chrono::steady_clock::time_point begin) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+}
+
 // A start or goal state closer than this to its lattice point (in every joint) is taken as
 // on the lattice: the path starts (ends) at the exact state, with no join.
 constexpr double kOnLattice = 1e-9;
@@ -237,6 +241,7 @@ void LatticePlanner::clear() {
   has_run_ = false;
   plan_ = LatticePlan{};
   checker_name_.clear();
+  published_.clear();
   expansions_ = 0;
   edge_evaluations_ = 0;
   best_cost_ = std::numeric_limits<double>::infinity();
@@ -461,6 +466,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
       auto path = makePath(configs);
       best_cost_ = solution.cost;
       pdef_->addSolutionPath(path, false, 0.0, getName());
+      published_.emplace_back(secondsSince(begin), solution.cost);
       const ob::Cost path_cost = objective ? path->cost(objective) : ob::Cost(path->length());
       if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
         const std::vector<ob::State*>& states = path->getStates();
@@ -497,6 +503,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   if (!anytime_) {
     pdef_->addSolutionPath(makePath(plan_.path), false, 0.0, getName());
     best_cost_ = plan_.search.cost;
+    published_.emplace_back(secondsSince(begin), plan_.search.cost);
   }
   const SearchStats& stats = plan_.search.stats;
   OMPL_INFORM(
@@ -527,6 +534,12 @@ void LatticePlanner::getPlannerData(ob::PlannerData& data) const {
   data.properties["solutions INTEGER"] = std::to_string(anytime_ ? plan_.solutions.size()
                                                         : status == SearchStatus::kSolved ? 1
                                                                                           : 0);
+  std::ostringstream published;
+  published.precision(17);
+  for (const auto& [seconds, cost] : published_) {
+    published << (published.tellp() > 0 ? ";" : "") << seconds << ":" << cost;
+  }
+  data.properties["published_solutions VARCHAR"] = published.str();
   if (status == SearchStatus::kSolved) {
     data.properties["lattice_cost REAL"] = ompl::toString(best_cost_.load());
     data.properties["search_cost REAL"] = ompl::toString(plan_.search_cost);

@@ -102,6 +102,22 @@ class AnytimeReport(unittest.TestCase):
         self.assertAlmostEqual(rrt[0][0][1], 1.3, places=12)
         self.assertAlmostEqual(rrt[0][1][1], 1.05, places=12)
 
+    def test_a_lattice_run_steps_at_the_paths_it_published(self):
+        # published_solutions, exact times, replaces the progress grid's samples of the run.
+        path = os.path.join(self.tmp.name, "published.db")
+        make_database(path)
+        con = sqlite3.connect(path)
+        con.execute("ALTER TABLE runs ADD COLUMN published_solutions VARCHAR(512)")
+        con.execute("UPDATE runs SET published_solutions = '0.012:130;0.031:104;0.19:100' "
+                    "WHERE id = 1")
+        con.commit()
+        con.close()
+        g = report.load_anytime(path)[0]
+        runs = g["runs"]["geometric_lattice-arastar"]
+        self.assertEqual(runs[0]["steps"], [(0.012, 1.3), (0.031, 1.04), (0.19, 1.0)])
+        self.assertEqual(runs[1]["steps"], [(0.01, 1.0)])  # no log: samples and final cost
+        self.assertEqual(report.published_steps("0.5:3;0.25:4"), [(0.25, 4.0), (0.5, 3.0)])
+
     def test_value_at_and_time_to_reach(self):
         steps = [(0.05, 1.2), (0.1, 1.04), (0.15, 1.0)]
         self.assertEqual(report.value_at(steps, 0.049), math.inf)

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <sstream>
 #include <thread>
 
 #include "bridge_test.h"
@@ -889,6 +890,18 @@ TEST_F(AnytimeLatticePlannerTest, ReportsEveryCheaperPathInOrder) {
   ASSERT_EQ(progress.count("current weight REAL"), 1u);
   EXPECT_EQ(std::stod(progress.at("current weight REAL")()),
             planner_->anytimeSolutions().back().weight);
+
+  // Every published path's time and cost, in order, also as the run property.
+  const auto& published = planner_->publishedSolutions();
+  ASSERT_EQ(published.size(), cheaper.size());
+  std::ostringstream expected;
+  expected.precision(17);
+  for (std::size_t i = 0; i < published.size(); ++i) {
+    EXPECT_EQ(published[i].second, cheaper[i]);
+    EXPECT_GT(published[i].first, i > 0 ? published[i - 1].first : 0.0);
+    expected << (i > 0 ? ";" : "") << published[i].first << ":" << published[i].second;
+  }
+  EXPECT_EQ(data.properties["published_solutions VARCHAR"], expected.str());
 }
 
 // A published path that satisfies the objective's cost threshold ends the search: the

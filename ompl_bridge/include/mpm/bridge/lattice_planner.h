@@ -177,6 +177,10 @@ class LatticePlanner : public ompl::base::Planner {
   const std::vector<AnytimeSolution>& anytimeSolutions() const { return plan_.solutions; }
   /// The weight being searched at (while solve() runs) or searched at last.
   double currentWeight() const { return current_weight_.load(); }
+  /// Every path the last solve published, in order: seconds since solve() began and lattice
+  /// cost. The run property "published_solutions VARCHAR" holds them as "t:c;t:c" (exact
+  /// times, where Benchmark's progress table samples the best cost on a grid).
+  const std::vector<std::pair<double, double>>& publishedSolutions() const { return published_; }
 
  private:
   ompl::base::PlannerStatus fail(ompl::base::PlannerStatus status, SearchStatus search_status,
@@ -208,6 +212,7 @@ class LatticePlanner : public ompl::base::Planner {
   bool has_run_ = false;
   LatticePlan plan_;  ///< its path keys after the shortcut, its tree as recorded
   std::string checker_name_;
+  std::vector<std::pair<double, double>> published_;
   std::unique_ptr<Lattice> lattice_;
   /// The exact start and goal states when they are off the lattice (joined by a motion; the
   /// goal only once solved).
