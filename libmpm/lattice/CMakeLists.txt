@@ -5,6 +5,7 @@ add_library(mpm_lattice STATIC
   src/lattice.cpp
   src/lattice_planner.cpp
   src/lattice_problem.cpp
+  src/lattice_states.cpp
   src/goal_set_distance.cpp
   src/path_shortcut.cpp
   src/prefix_distance.cpp)

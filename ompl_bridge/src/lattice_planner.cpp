@@ -327,11 +327,13 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   // smooth cost model also carry the previous move).
   std::unordered_map<StateKey, bool> goal_cache;
   LatticeConfig config(lattice.dof());
+  // The forward search's keys, packed or interned (set below, before the search).
+  std::shared_ptr<LatticeStates> states;
   auto cached = [&](StateKey key, auto&& test) {
-    const StateKey at = lattice.configurationKey(key);
+    const StateKey at = states->configurationKey(key);
     auto found = goal_cache.find(at);
     if (found == goal_cache.end()) {
-      lattice.decode(key, config.data());
+      states->configuration(key, config.data());
       toState(config, scratch.get());
       found = goal_cache.emplace(at, test(scratch.get())).first;
     }
@@ -362,7 +364,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
       }
     } else {
       auto distance = [&](StateKey key) {
-        lattice.decode(key, config.data());
+        states->configuration(key, config.data());
         return jointGaps(lattice, config, goal_q).sum;
       };
       // Within the tolerance (L1 in radians, as si->distance measures it) and joined to the
@@ -406,6 +408,9 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   options.escalation.after = escalate_after_;
   options.escalation.both_directions = both_ways_;
   options.shortcut = shortcut_;
+  states = std::make_shared<LatticeStates>(lattice,
+                                           LatticeProblem::internsStates(lattice, options.problem));
+  hooks.states = states;
 
   // The path of lattice configurations from the exact start (joined to the lattice when off
   // it, otherwise in place of the lattice point: they differ by rounding only) to the exact
@@ -528,14 +533,17 @@ void LatticePlanner::getPlannerData(ob::PlannerData& data) const {
   }
   // Nothing was searched when the start or the goal was rejected.
   if (status == SearchStatus::kInvalidStart || status == SearchStatus::kInvalidGoal) return;
+  if (!plan_.states) return;  // never planned
   const Lattice& lattice = *lattice_;
+  const LatticeStates& states = *plan_.states;
   const ob::StateSpace& space = *si_->getStateSpace();
   auto vertexOf = [&](StateKey key) {
-    auto found = tree_states_.find(key);
+    LatticeConfig config = states.configuration(key);
+    auto found = tree_states_.find(config);
     if (found == tree_states_.end()) {
       ob::State* state = si_->allocState();
-      copyFromJoints(space, lattice.toRadians(lattice.decode(key)), state);
-      found = tree_states_.emplace(key, state).first;
+      copyFromJoints(space, lattice.toRadians(config), state);
+      found = tree_states_.emplace(std::move(config), state).first;
     }
     return ob::PlannerDataVertex(found->second);
   };

@@ -2,6 +2,7 @@ add_executable(lattice_tests
   cost_model_test.cpp
   lattice_planner_test.cpp
   lattice_test.cpp
+  lattice_states_test.cpp
   goal_set_distance_test.cpp
   path_shortcut_test.cpp
   prefix_distance_test.cpp

@@ -270,30 +270,24 @@ TEST(LatticeProblem, HeuristicsAreConsistentEverywhere) {
   }
 }
 
-// A vertex keeps one bit per action in 30-bit masks: 15 joints plan, 16 are refused by name.
-TEST(LatticeProblem, AtMostFifteenJoints) {
+// A packed vertex keeps one bit per action in 30-bit masks: 15 joints keep packed keys
+// (their lattice packs at 4 units), 16 are interned although the key would fit.
+TEST(LatticeProblem, MoreThanFifteenJointsAreInterned) {
   for (std::size_t joints : {15u, 16u}) {
-    const Lattice lattice(4, test::toyJointRanges(static_cast<int>(joints)));  // the key fits
+    const Lattice lattice(4, test::toyJointRanges(static_cast<int>(joints)));
+    ASSERT_TRUE(lattice.packs());
     ToyArm arm(std::vector<double>(joints, 0.1), {});
     const LatticeConfig goal(joints, 0);
-    auto make = [&] {
-      return LatticeProblem(lattice, arm, ConfigurationGoal{goal}, {},
-                            maxEndEffectorStep(arm.reachFromJoint(), lattice.delta()));
-    };
-    if (joints == 15) {
-      LatticeProblem problem = make();
-      LatticeConfig start(joints, 0);
-      start[14] = 1;
-      std::vector<Successor> succ;
-      problem.successors(problem.startKey(start), succ);
-      EXPECT_EQ(succ.size(), 2 * joints);
-    } else {
-      try {
-        make();
-        ADD_FAILURE() << "16 joints accepted";
-      } catch (const std::invalid_argument& e) {
-        EXPECT_STREQ(e.what(), "at most 15 joints are supported, the arm has 16");
-      }
+    LatticeProblem problem(lattice, arm, ConfigurationGoal{goal}, {},
+                           maxEndEffectorStep(arm.reachFromJoint(), lattice.delta()));
+    EXPECT_EQ(problem.interned(), joints == 16);
+    LatticeConfig start(joints, 0);
+    start[14] = 1;
+    std::vector<Successor> succ;
+    problem.successors(problem.startKey(start), succ);
+    EXPECT_EQ(succ.size(), 2 * joints);
+    for (const Successor& s : succ) {
+      EXPECT_EQ(lattice.distance(problem.configuration(s.state), start), 1);
     }
   }
 }

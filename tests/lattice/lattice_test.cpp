@@ -147,10 +147,22 @@ TEST(Lattice, LargeLatticesKeepBlocksOfNeighboursTogether) {
   }
 }
 
-TEST(Lattice, KeyMustFit64Bits) {
-  std::vector<JointRange> many(7, JointRange{"", true, 0, 0});
-  EXPECT_NO_THROW(Lattice(256, std::vector<JointRange>(6, JointRange{"", true, 0, 0})));
-  EXPECT_THROW(Lattice(1 << 12, many), std::invalid_argument);
+// Up to 7 wrapping joints at 256 units pack into a key (9 bits each and the action); more,
+// up to kMaxJoints, are interned; more than that are refused with the count.
+TEST(Lattice, PacksWhatFits64BitsAndRefusesMoreThan32Joints) {
+  const JointRange wrap{"", true, 0, 0};
+  EXPECT_TRUE(Lattice(256, std::vector<JointRange>(6, wrap)).packs());
+  EXPECT_FALSE(Lattice(1 << 12, std::vector<JointRange>(7, wrap)).packs());
+  EXPECT_FALSE(Lattice(256, std::vector<JointRange>(8, wrap)).packs());
+  EXPECT_FALSE(Lattice(256, std::vector<JointRange>(32, wrap)).packs());
+  EXPECT_TRUE(Lattice(4, std::vector<JointRange>(25, wrap)).packs());  // 2 bits a joint
+  try {
+    Lattice(256, std::vector<JointRange>(33, wrap));
+    FAIL() << "33 joints accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 32 joints, the arm has 33"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Lattice, NearestSnapsAndNormalises) {

@@ -41,8 +41,7 @@ SearchResult search(LatticeProblem& problem, const LatticeConfig& start, double 
 }
 
 // The keys of a path of configurations joined by unit moves, as the problem writes them.
-std::vector<StateKey> keysOf(const LatticeProblem& problem,
-                             const std::vector<LatticeConfig>& configs) {
+std::vector<StateKey> keysOf(LatticeProblem& problem, const std::vector<LatticeConfig>& configs) {
   std::vector<StateKey> keys{problem.startKey(configs.front())};
   for (std::size_t k = 1; k < configs.size(); ++k) {
     const int action = problem.lattice().actionBetween(configs[k - 1].data(), configs[k].data());

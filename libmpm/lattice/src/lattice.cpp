@@ -33,6 +33,10 @@ Lattice::Lattice(int units, std::vector<JointRange> joints)
     throw std::invalid_argument("units must be an even number >= 4, got " + std::to_string(units));
   }
   if (joints_.empty()) throw std::invalid_argument("a lattice needs at least one joint");
+  if (joints_.size() > kMaxJoints) {
+    throw std::invalid_argument("a lattice has at most " + std::to_string(kMaxJoints) +
+                                " joints, the arm has " + std::to_string(joints_.size()));
+  }
   std::vector<int> bits;
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     const JointRange& j = joints_[i];
@@ -91,9 +95,9 @@ Lattice::Lattice(int units, std::vector<JointRange> joints)
   action_shift_ = shift;
   const int action_bits = bitsFor(static_cast<std::uint64_t>(numActions()) + 1);
   if (shift + action_bits > 64) {
-    throw std::invalid_argument("a lattice of " + std::to_string(dof()) + " joints at " +
-                                std::to_string(units) +
-                                " units per turn does not fit a 64-bit state key");
+    packs_ = false;  // interned (LatticeStates): no key layout
+    blocked_ = false;
+    return;
   }
   config_mask_ = (StateKey{1} << shift) - 1;  // shift <= 62 here
 }

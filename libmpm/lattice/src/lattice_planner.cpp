@@ -198,11 +198,12 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
   if (cfg) requireOnLattice(lattice, cfg->config, "goal");
   requireValid(options.shortcut_limits);
   const double step = maxEndEffectorStep(reach.from_joint, lattice.delta());
-  LatticeProblem problem(lattice, checker, task.goal, options.problem, step);
+  LatticeProblem problem(lattice, checker, task.goal, options.problem, step, hooks.states);
   const std::uint64_t checks_before = checker.collisionChecks();
 
   LatticePlan plan;
   plan.start_key = problem.startKey(task.start);
+  plan.states = problem.sharedStates();
   auto invalid = [&](SearchStatus status, std::string message) {
     plan.search.status = status;
     plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
@@ -287,7 +288,7 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     if (hooks.on_solution) {
       on_solution = [&](const AnytimeSolution& solution) {
         std::vector<LatticeConfig> path;
-        for (StateKey key : solution.path) path.push_back(lattice.decode(key));
+        for (StateKey key : solution.path) path.push_back(problem.configuration(key));
         hooks.on_solution(solution, path);
       };
     }
@@ -305,6 +306,13 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
   }
   plan.escalated = outcome.escalated;
   plan.backward = outcome.backward;
+  if (plan.backward) {
+    // The path in the forward problem's keys, for the shortcut and whoever decodes it
+    // (plan.states). Reversible problems' keys keep no action.
+    for (StateKey& key : plan.search.path) {
+      key = problem.stateKey(backward_problem->configuration(key).data(), 0);
+    }
+  }
   plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
   if (recorder) plan.tree = recorder->takeTreeEdges();
   plan.search_cost = plan.search.cost;
@@ -315,7 +323,7 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     plan.shortcut = shortcutPath(problem, plan.search.path, limits);
     plan.search.cost = plan.shortcut->cost_after;
   }
-  for (StateKey key : plan.search.path) plan.path.push_back(lattice.decode(key));
+  for (StateKey key : plan.search.path) plan.path.push_back(problem.configuration(key));
   switch (plan.search.status) {
     case SearchStatus::kSolved:
       break;

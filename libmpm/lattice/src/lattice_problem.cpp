@@ -9,19 +9,29 @@
 namespace mpm {
 
 LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal goal,
-                               LatticeProblemOptions options, double max_ee_step)
+                               LatticeProblemOptions options, double max_ee_step,
+                               std::shared_ptr<LatticeStates> states)
     : lattice_(lattice),
       checker_(checker),
       goal_(std::move(goal)),
       options_(options),
       max_ee_step_(max_ee_step),
       keep_action_(options.cost.needsPreviousAction()),
+      interned_(internsStates(lattice, options)),
+      states_(states ? std::move(states)
+                     : std::make_shared<LatticeStates>(lattice, internsStates(lattice, options))),
       scratch_(lattice.dof()),
       scratch2_(lattice.dof()),
       expanded_config_(lattice.dof()),
       q_(lattice.dof()),
-      vertices_(1 << 12, lattice.keyBound(false)) {
-  prefetch_ = !keep_action_ && lattice_.blocked();
+      // Packed keys only: an interned problem's records are by row.
+      vertices_(interned_ ? 0 : 1 << 12, interned_ ? 0 : lattice.keyBound(false)) {
+  prefetch_ = !interned_ && !keep_action_ && lattice_.blocked();
+  if (&states_->lattice() != &lattice_ || states_->interned() != interned_) {
+    throw std::invalid_argument(
+        "the state table given to the lattice problem is not its lattice's, or not of its form "
+        "(interned or packed)");
+  }
   if (options_.checks_per_step < 1) {
     throw std::invalid_argument("checks per step must be >= 1, got " +
                                 std::to_string(options_.checks_per_step));
@@ -30,15 +40,11 @@ LatticeProblem::LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal
     throw std::invalid_argument("the arm has " + std::to_string(checker_.dof()) +
                                 " joints but the lattice " + std::to_string(lattice_.dof()));
   }
-  if (lattice_.numActions() > 30) {  // Vertex's masks
-    throw std::invalid_argument("at most 15 joints are supported, the arm has " +
-                                std::to_string(lattice_.dof()));
-  }
   if (auto* cfg = std::get_if<ConfigurationGoal>(&goal_)) {
     if (!lattice_.contains(cfg->config)) {
       throw std::invalid_argument("the goal configuration is not on the lattice");
     }
-    goal_key_ = lattice_.encode(cfg->config, 0);
+    goal_key_ = configurationKey(stateKey(cfg->config.data(), 0));
     widenPrefixHeuristic(options_.prefix_cells);
   } else {
     const auto& xy = std::get<EndEffectorGoal>(goal_);
@@ -75,20 +81,32 @@ bool LatticeProblem::sharePrefixChecks(LatticeProblem& other) {
   return true;
 }
 
-StateKey LatticeProblem::startKey(const LatticeConfig& config) const {
+StateKey LatticeProblem::startKey(const LatticeConfig& config) {
   return stateKey(config.data(), lattice_.noAction());
 }
 
-std::uint32_t LatticeProblem::vertex(const int* config) {
-  return vertices_.findOrInsert(lattice_.encode(config, 0));
+StateKey LatticeProblem::internedKey(const int* config, int action) {
+  const StateKey key = states_->key(config, keep_action_ ? action : 0);
+  growRecords();
+  return key;
+}
+
+std::uint32_t LatticeProblem::vertexIn(InternedRecords& /*records*/, const int* config) {
+  const std::uint32_t row = states_->intern(config);
+  growRecords();
+  return row;
 }
 
 bool LatticeProblem::checkConfiguration(const double* q) { return !checker_.isColliding(q); }
 
-bool LatticeProblem::isFree(const int* config) { return isFree(vertex(config), config); }
+bool LatticeProblem::isFree(const int* config) {
+  if (interned_) return isFreeIn(wide_, vertexIn(wide_, config), config);
+  return isFreeIn(vertices_, vertexIn(vertices_, config), config);
+}
 
-bool LatticeProblem::isFree(std::uint32_t index, const int* config) {
-  Vertex& v = vertices_[index];
+template <class Records>
+bool LatticeProblem::isFreeIn(Records& records, std::uint32_t index, const int* config) {
+  auto& v = records[index];
   if (v.status == kUnknown) {
     for (std::size_t i = 0; i < lattice_.dof(); ++i) q_[i] = lattice_.toRadians(i, config[i]);
     v.status = checkConfiguration(q_.data()) ? kFree : kColliding;
@@ -97,19 +115,23 @@ bool LatticeProblem::isFree(std::uint32_t index, const int* config) {
 }
 
 bool LatticeProblem::isMoveFree(const int* config, int action) {
-  return isMoveFree(vertex(config), config, action, kNoVertex);
+  if (interned_) return isMoveFreeIn(wide_, vertexIn(wide_, config), config, action, kNoVertex);
+  return isMoveFreeIn(vertices_, vertexIn(vertices_, config), config, action, kNoVertex);
 }
 
-bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action,
-                                std::uint32_t end_hint) {
-  const std::uint32_t bit = std::uint32_t{1} << action;
-  if (vertices_[v].edges_checked & bit) return (vertices_[v].edges_free & bit) != 0;
+template <class Records>
+bool LatticeProblem::isMoveFreeIn(Records& vertices, std::uint32_t v, const int* config, int action,
+                                  std::uint32_t end_hint) {
+  using Mask = typename std::remove_reference_t<decltype(vertices[v])>::Mask;
+  const Mask bit = Mask{1} << action;
+  if (vertices[v].edges_checked & bit) return (vertices[v].edges_free & bit) != 0;
   const std::size_t dof = lattice_.dof();
   std::copy(config, config + dof, scratch2_.begin());
   bool free = lattice_.applyAction(scratch2_.data(), action);
   if (free) {
-    const std::uint32_t end = end_hint != kNoVertex ? end_hint : vertex(scratch2_.data());
-    const unsigned end_status = vertices_[end].status;
+    const std::uint32_t end =
+        end_hint != kNoVertex ? end_hint : vertexIn(vertices, scratch2_.data());
+    const unsigned end_status = vertices[end].status;
     const int joint = Lattice::actionJoint(action);
     const double delta = lattice_.delta();
     const int c = options_.checks_per_step;
@@ -123,7 +145,7 @@ bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action,
     // collide.
     constexpr double kMargin = 1.0 + 1e-9;
     constexpr double kHorizon = 1.01;  // steps: certifies a whole move (> kMargin)
-    std::array<double, 15> reach{};    // the constructor allows at most 15 joints
+    std::array<double, Lattice::kMaxJoints> reach{};
     // Nor at one check per step: the only sample is then the end, checked once for all the
     // edges that meet there, and a clearance query costs several checks.
     if (end_status != kColliding && c > 1) {
@@ -134,10 +156,10 @@ bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action,
     if (end_status == kColliding) {
       free = false;
     } else if (delta < certified) {
-      vertices_[end].status = kFree;
+      vertices[end].status = kFree;
     } else {
       // The end first: its result is shared by every edge that meets there.
-      free = isFree(end, scratch2_.data());
+      free = isFreeIn(vertices, end, scratch2_.data());
       // Then the samples between, coarse to fine (t with the largest power of two first):
       // a collision is usually found sooner than from one end, and the answer is the same.
       // Stepped up from the move's lower end (the start of its upward way), never
@@ -161,19 +183,26 @@ bool LatticeProblem::isMoveFree(std::uint32_t v, const int* config, int action,
       }
     }
     // The move back from the other end is the same motion: record it there too.
-    const std::uint32_t reverse = std::uint32_t{1} << (action ^ 1);
-    vertices_[end].edges_checked |= reverse;
-    if (free) vertices_[end].edges_free |= reverse;
+    const Mask reverse = Mask{1} << (action ^ 1);
+    vertices[end].edges_checked |= reverse;
+    if (free) vertices[end].edges_free |= reverse;
   }
-  vertices_[v].edges_checked |= bit;
-  if (free) vertices_[v].edges_free |= bit;
+  vertices[v].edges_checked |= bit;
+  if (free) vertices[v].edges_free |= bit;
   return free;
 }
 
 void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
   int* config = expanded_config_.data();
-  lattice_.decode(state, config);
   expanded_ = state;
+  if (interned_) {
+    // The state's row is in its key: no look-up to defer.
+    expanded_vertex_ = LatticeStates::rowOf(state);
+    states_->rowConfiguration(expanded_vertex_, config);
+    successorsInterned(keep_action_ ? states_->previousAction(state) : lattice_.noAction(), out);
+    return;
+  }
+  lattice_.decode(state, config);
   // Else looked up by the first isEdgeValid from it, if any.
   expanded_vertex_ = state == named_key_ ? named_vertex_ : kNoVertex;
   const int none = lattice_.noAction();
@@ -212,7 +241,34 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
   }
 }
 
+void LatticeProblem::successorsInterned(int prev, std::vector<Successor>& out) {
+  int* config = expanded_config_.data();
+  const int none = lattice_.noAction();
+  for (int a = 0; a < lattice_.numActions(); ++a) {
+    const int i = Lattice::actionJoint(a);
+    const int saved = config[i];
+    expanded_successor_[a] = kNoKey;
+    if (!lattice_.applyAction(config, a)) continue;
+    const std::uint32_t row = states_->intern(config);
+    config[i] = saved;
+    Successor next;
+    next.state = LatticeStates::keyOfRow(row) | static_cast<StateKey>(keep_action_ ? a : 0);
+    next.cost = options_.cost.cost(a, prev, none);
+    if (!keep_action_) next.index = row;
+    out.push_back(next);
+    expanded_successor_[a] = next.state;
+    expanded_index_[a] = row;
+  }
+  growRecords();
+}
+
 bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
+  if (interned_) return isEdgeValidIn(wide_, from, to);
+  return isEdgeValidIn(vertices_, from, to);
+}
+
+template <class Records>
+bool LatticeProblem::isEdgeValidIn(Records& vertices, StateKey from, StateKey to) {
   // The eager search checks the edges of the state it has just expanded: their actions are
   // known without decoding either end, and their ends' records too if indexesStates().
   int action = -1;
@@ -224,23 +280,26 @@ bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
       }
     }
   }
-  const std::uint32_t end_hint = action >= 0 && !keep_action_ ? expanded_index_[action] : kNoVertex;
+  // Interned, successors() knows every successor's record.
+  const std::uint32_t end_hint =
+      action >= 0 && (interned_ || !keep_action_) ? expanded_index_[action] : kNoVertex;
   // At one check per step a move's only sample is its end (its start is free: the search
   // reached it by a free move, or it is the start), so a move is free iff its end is: one
   // look-up of the end, none of the start and no edge bits (isMoveFree's answer, cheaper).
   if (options_.checks_per_step == 1) {
-    const std::uint32_t end =
-        end_hint != kNoVertex ? end_hint : vertices_.findOrInsert(lattice_.configurationKey(to));
-    if (vertices_[end].status != kUnknown) return vertices_[end].status == kFree;
-    lattice_.decode(to, scratch2_.data());
-    return isFree(end, scratch2_.data());
+    const std::uint32_t end = end_hint != kNoVertex ? end_hint : vertexIn(vertices, to);
+    if (vertices[end].status != kUnknown) return vertices[end].status == kFree;
+    configuration(to, scratch2_.data());
+    return isFreeIn(vertices, end, scratch2_.data());
   }
   if (action >= 0) {
-    if (expanded_vertex_ == kNoVertex) expanded_vertex_ = vertex(expanded_config_.data());
-    return isMoveFree(expanded_vertex_, expanded_config_.data(), action, end_hint);
+    if (expanded_vertex_ == kNoVertex) {
+      expanded_vertex_ = vertexIn(vertices, expanded_config_.data());
+    }
+    return isMoveFreeIn(vertices, expanded_vertex_, expanded_config_.data(), action, end_hint);
   }
-  lattice_.decode(from, scratch_.data());
-  lattice_.decode(to, scratch2_.data());
+  configuration(from, scratch_.data());
+  configuration(to, scratch2_.data());
   // `to` is a successor: one joint moved by one (Lattice::actionBetween would also check
   // that, at a cost this hot path need not pay).
   for (std::size_t i = 0; i < lattice_.dof(); ++i) {
@@ -263,16 +322,16 @@ double LatticeProblem::goalDistance(const int* config) {
 
 bool LatticeProblem::isGoal(StateKey state) {
   if (std::holds_alternative<ConfigurationGoal>(goal_)) {
-    return lattice_.configurationKey(state) == goal_key_;
+    return configurationKey(state) == goal_key_;
   }
-  lattice_.decode(state, scratch_.data());
+  configuration(state, scratch_.data());
   // The same test, tabulated (once the heuristic has built the table).
   if (goal_set_ && goal_set_->built()) return goal_set_->isGoal(scratch_.data());
   return goalDistance(scratch_.data()) <= std::get<EndEffectorGoal>(goal_).tolerance;
 }
 
 double LatticeProblem::heuristic(StateKey state) {
-  lattice_.decode(state, scratch_.data());
+  configuration(state, scratch_.data());
   const double unit = options_.cost.minActionCost();
   if (const auto* cfg = std::get_if<ConfigurationGoal>(&goal_)) {
     int sum = 0;
@@ -299,7 +358,7 @@ double LatticeProblem::heuristic(StateKey state) {
 }
 
 std::size_t LatticeProblem::memoryBytes() const {
-  return vertices_.bytes() + (prefix_ ? prefix_->bytes() : 0) +
+  return vertices_.bytes() + wide_.bytes() + states_->bytes() + (prefix_ ? prefix_->bytes() : 0) +
          (goal_set_ ? goal_set_->bytes() : 0);
 }
 

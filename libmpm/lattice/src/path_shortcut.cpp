@@ -314,7 +314,7 @@ PathShortcutStats shortcutPath(LatticeProblem& problem, std::vector<StateKey>& p
   current.dof = lattice.dof();
   std::vector<int> config(lattice.dof());
   for (std::size_t k = 0; k < path.size(); ++k) {
-    lattice.decode(path[k], config.data());
+    problem.configuration(path[k], config.data());
     const int action =
         k == 0 ? lattice.noAction() : lattice.actionBetween(current.at(k - 1), config.data());
     if (action < 0) {

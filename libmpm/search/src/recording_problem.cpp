@@ -40,8 +40,8 @@ double RecordingProblem::heuristic(StateKey state) {
 }
 
 namespace {
-// More successors than one expansion of any lattice has (2 per joint, at most 15 joints).
-constexpr std::size_t kMaxSuccessors = 32;
+// As many successors as one expansion of any lattice has (2 per joint, at most 32 joints).
+constexpr std::size_t kMaxSuccessors = 64;
 }  // namespace
 
 std::size_t RecordingProblem::memoryBytes() const {

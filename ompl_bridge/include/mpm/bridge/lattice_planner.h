@@ -53,6 +53,7 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -220,8 +221,9 @@ class LatticePlanner : public ompl::base::Planner {
   std::atomic<double> best_cost_{std::numeric_limits<double>::infinity()};
   std::atomic<double> current_weight_{1.0};
 
-  // States the exported PlannerData points to, made on demand and kept until clear().
-  mutable std::unordered_map<StateKey, ompl::base::State*> tree_states_;
+  // States the exported PlannerData points to, made on demand and kept until clear(); by
+  // configuration, since interned keys name other configurations in the next solve.
+  mutable std::map<LatticeConfig, ompl::base::State*> tree_states_;
 };
 
 }  // namespace mpm::bridge

@@ -14,6 +14,10 @@
 // a third of its time waiting for index pages, seven per expansion. Smaller lattices' pages
 // stay in the cache either way, and there the blocked layout's extra shifts cost 2-link
 // searches 7 %.
+//
+// A lattice whose key would not fit 64 bits (eight joints at 256 units, up to kMaxJoints)
+// does not pack (packs()): its states are interned by the problem instead (LatticeStates),
+// and encode / decode are not to be called.
 
 #include <cstddef>
 #include <cstdint>
@@ -44,10 +48,17 @@ class Lattice {
   /// and converted to radians must admit their ends (180 deg is index units / 2 although
   /// pi is not exactly representable).
   static constexpr double kRangeSlack = 1e-9;
+  /// The most joints a lattice has: two actions a joint are one 64-bit mask of moves (the
+  /// collision cache's), and the MuJoCo model takes no more either.
+  static constexpr std::size_t kMaxJoints = 32;
 
-  /// Throws std::invalid_argument if units < 4 or odd, a range is empty at this resolution
-  /// or not finite, or the packed key would not fit into 64 bits.
+  /// Throws std::invalid_argument if units < 4 or odd, there are no joints or more than
+  /// kMaxJoints, or a range is empty at this resolution or not finite.
   Lattice(int units, std::vector<JointRange> joints);
+
+  /// Whether a configuration and a previous action fit one 64-bit key (encode); if not,
+  /// the states must be interned (LatticeStates).
+  bool packs() const { return packs_; }
 
   int units() const { return units_; }
   double delta() const { return delta_; }
@@ -93,6 +104,7 @@ class Lattice {
   /// Sum over joints of distance(): the L1 metric of the lattice, in units.
   int distance(const LatticeConfig& a, const LatticeConfig& b) const;
 
+  /// Only if packs().
   StateKey encode(const int* config, int prev_action) const {
     StateKey key = static_cast<StateKey>(prev_action) << action_shift_;
     for (std::size_t i = 0; i < dof(); ++i) {
@@ -133,6 +145,7 @@ class Lattice {
   double delta_;
   std::vector<JointRange> joints_;
   std::vector<int> min_, max_;
+  bool packs_ = true;
   bool blocked_ = false;
   // Per joint: where its value's low bits (low_bits_ of them, if blocked_) and the rest sit
   // in a key.

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -108,6 +109,10 @@ struct LatticePlanHooks {
   /// ARA* (LatticeAnytime): called with every iteration's solution and its path, start
   /// first, as soon as the iteration ends (from the search's thread, the search waiting).
   std::function<void(const AnytimeSolution&, const std::vector<LatticeConfig>& path)> on_solution;
+  /// The table the forward search keys its states by (LatticeProblem's `states`), for hooks
+  /// that decode keys (is_goal, heuristic): made by the caller with
+  /// LatticeProblem::internsStates(lattice, options.problem). Null: the problem makes one.
+  std::shared_ptr<LatticeStates> states;
 
   bool watches() const { return is_goal || expansions || edge_evaluations || record_tree; }
 };
@@ -120,6 +125,9 @@ struct LatticePlan {
   double search_cost = 0.0;
   /// The start's search state (its key: the configuration, and the cost model's move).
   StateKey start_key = 0;
+  /// The table of the keys above, the tree's and the solutions' (they are the forward
+  /// search's): it decodes them (LatticeStates::configuration) after the search is gone.
+  std::shared_ptr<const LatticeStates> states;
   /// LatticePlanHooks::record_tree: the forward search's tree, (child, parent) for every
   /// valid edge checked (RecordingProblem). When the search from the goal answered, the
   /// path need not be in it.
@@ -176,7 +184,9 @@ using BackwardFactory = std::function<SearchDirection()>;
 /// Which ways searchWithEscalation searched.
 struct EscalationOutcome {
   bool escalated = false;  ///< started over with the wider prefix heuristic
-  bool backward = false;   ///< the result is the backward search's (path given start first)
+  /// The result is the backward search's: its path is given start first, as that
+  /// problem's keys (equal to the forward problem's only if the states are packed).
+  bool backward = false;
 };
 
 /// bestFirstSearch(forward.searched, forward.start, options) under `escalation`:

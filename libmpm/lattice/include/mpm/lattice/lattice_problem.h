@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -14,8 +15,10 @@
 #include "mpm/lattice/cost_model.h"
 #include "mpm/lattice/goal_set_distance.h"
 #include "mpm/lattice/lattice.h"
+#include "mpm/lattice/lattice_states.h"
 #include "mpm/lattice/prefix_distance.h"
 #include "mpm/lattice/task.h"
+#include "mpm/search/chunked_vector.h"
 #include "mpm/search/key_table.h"
 #include "mpm/search/search_problem.h"
 
@@ -34,14 +37,31 @@ struct LatticeProblemOptions {
   /// The prefix lattice's largest size in cells (4 bytes each): picks how many leading
   /// joints PrefixDistance covers, and up to which size GoalSetDistance covers a lattice.
   std::size_t prefix_cells = std::size_t{1} << 18;
+  /// Intern the states (LatticeStates) even where packed keys would do: for tests that
+  /// compare the two forms. They are interned anyway where the lattice does not pack, or
+  /// has more than kMaxPackedJoints joints.
+  bool intern_states = false;
 };
 
 class LatticeProblem : public SearchProblem {
  public:
+  /// The most joints whose states are packed keys: the packed collision cache's records
+  /// keep a bit per action in 30.
+  static constexpr std::size_t kMaxPackedJoints = 15;
+
   /// `max_ee_step` bounds how far the end effector moves in one unit move (used by the xy
-  /// heuristic); see maxEndEffectorStep(). Throws std::invalid_argument on a bad option.
+  /// heuristic); see maxEndEffectorStep(). `states`, if given, is the table to key states
+  /// by (shared with a caller that decodes keys after the problem is gone), else the
+  /// problem makes its own; it must be interned exactly when the problem interns
+  /// (internsStates). Throws std::invalid_argument on a bad option.
   LatticeProblem(const Lattice& lattice, ArmChecker& checker, Goal goal,
-                 LatticeProblemOptions options, double max_ee_step);
+                 LatticeProblemOptions options, double max_ee_step,
+                 std::shared_ptr<LatticeStates> states = nullptr);
+
+  /// Whether a problem on `lattice` with `options` interns its states (LatticeStates).
+  static bool internsStates(const Lattice& lattice, const LatticeProblemOptions& options) {
+    return options.intern_states || !lattice.packs() || lattice.dof() > kMaxPackedJoints;
+  }
 
   void successors(StateKey state, std::vector<Successor>& out) override;
   bool isEdgeValid(StateKey from, StateKey to) override;
@@ -49,12 +69,18 @@ class LatticeProblem : public SearchProblem {
   /// kHeuristicStopped if the stop (setStop) ended the prefix distance's search, or the
   /// goal set's build, before the value was known; their tables stay exact for later asks.
   double heuristic(StateKey state) override;
-  std::uint64_t keyBound() const override { return lattice_.keyBound(keep_action_); }
+  /// Interned keys are not bounded by a small number: the search hashes them (keyed by
+  /// action) or indexes them by row.
+  std::uint64_t keyBound() const override {
+    return interned_ ? 0 : lattice_.keyBound(keep_action_);
+  }
   /// The collision cache numbers configurations: when a state is its configuration (the
   /// key keeps no action), the search indexes its nodes by that number (SearchProblem::
-  /// indexesStates) and one look-up per successor serves both.
+  /// indexesStates) and one look-up per successor serves both. Interned, the number is the
+  /// configuration's row.
   bool indexesStates() const override { return !keep_action_; }
   std::uint32_t stateIndex(StateKey state) override {
+    if (interned_) return LatticeStates::rowOf(state);
     return vertices_.findOrInsert(lattice_.configurationKey(state));
   }
   /// The configuration of record `index` (its key keeps no action, as the state's). The
@@ -62,14 +88,18 @@ class LatticeProblem : public SearchProblem {
   /// here instead of looking the configuration up again.
   StateKey indexedState(std::uint32_t index) override {
     named_vertex_ = index;
-    return named_key_ = vertices_[index].key;
+    return named_key_ = interned_ ? LatticeStates::keyOfRow(index) : vertices_[index].key;
   }
-  std::size_t indexedStates() const override { return vertices_.size(); }
-  /// The vertex and edge cache (its capacity).
+  std::size_t indexedStates() const override {
+    return interned_ ? states_->size() : vertices_.size();
+  }
+  /// The vertex and edge cache (its capacity), and the interned states.
   std::size_t memoryBytes() const override;
   /// One expansion records at most its successors' and their moves' end configurations.
   std::size_t memoryGrowthBound() const override {
-    return vertices_.growthBytes(2 * static_cast<std::size_t>(lattice_.numActions()));
+    const std::size_t extra = 2 * static_cast<std::size_t>(lattice_.numActions());
+    if (interned_) return states_->growthBytes(extra) + wide_.growthBytes(extra);
+    return vertices_.growthBytes(extra);
   }
 
   /// Whether the problem with start and goal swapped has the same paths, read backwards,
@@ -94,14 +124,32 @@ class LatticeProblem : public SearchProblem {
   const std::function<bool()>& stop() const { return stop_; }
 
   /// The key of a configuration reached by no move (the start).
-  StateKey startKey(const LatticeConfig& config) const;
+  StateKey startKey(const LatticeConfig& config);
   /// The search state of `config` reached by `action` (the lattice's noAction() for the
   /// start): the key keeps the action only when the cost model needs it, and carries 0 in
-  /// its place otherwise, so that keys stay below lattice_.keyBound(false) and the search
-  /// can index them directly.
-  StateKey stateKey(const int* config, int action) const {
+  /// its place otherwise, so that packed keys stay below lattice_.keyBound(false) and the
+  /// search can index them directly. Interns the configuration if the problem interns.
+  StateKey stateKey(const int* config, int action) {
+    if (interned_) return internedKey(config, action);
     return lattice_.encode(config, keep_action_ ? action : 0);
   }
+  /// The configuration of a state key of this problem.
+  void configuration(StateKey state, int* config) const {
+    if (interned_) {
+      states_->rowConfiguration(LatticeStates::rowOf(state), config);
+    } else {
+      lattice_.decode(state, config);
+    }
+  }
+  LatticeConfig configuration(StateKey state) const {
+    LatticeConfig config(lattice_.dof());
+    configuration(state, config.data());
+    return config;
+  }
+  /// The keys' table: it decodes them for whoever holds it after the problem is gone.
+  const LatticeStates& states() const { return *states_; }
+  const std::shared_ptr<LatticeStates>& sharedStates() const { return states_; }
+  bool interned() const { return interned_; }
   /// Whether a configuration is collision-free (cached).
   bool isFree(const int* config);
   bool isFree(const LatticeConfig& config) { return isFree(config.data()); }
@@ -130,11 +178,12 @@ class LatticeProblem : public SearchProblem {
  private:
   enum : std::uint8_t { kUnknown = 0, kFree = 1, kColliding = 2 };
   /// What is known of one configuration: 16 bytes (a full 3-link lattice has 16.9 M of
-  /// them). The masks have a bit per action, 30 at most, which is why 15 joints are the
-  /// limit. The xy goal distance is not cached: the search asks for a state's heuristic
-  /// once per push and tests it for the goal once, so a cache would save little forward
-  /// kinematics for 8 bytes more each.
+  /// them). The masks have a bit per action, 30 at most, which is why more than 15 joints
+  /// are interned (kMaxPackedJoints). The xy goal distance is not cached: the search asks for a
+  /// state's heuristic once per push and tests it for the goal once, so a cache would save little
+  /// forward kinematics for 8 bytes more each.
   struct Vertex {
+    using Mask = std::uint32_t;
     StateKey key;                      ///< the configuration, encoded with no action
     std::uint32_t edges_checked : 30;  ///< bit a: the move by action a has been checked
     std::uint32_t status : 2;          ///< kUnknown, kFree or kColliding
@@ -142,13 +191,51 @@ class LatticeProblem : public SearchProblem {
     static Vertex fresh(StateKey key) { return {key, 0, kUnknown, 0}; }
   };
   static_assert(sizeof(Vertex) == 16, "the documented memory figures assume 16 bytes");
+  /// The record of an interned configuration, by its row (the row holds the
+  /// configuration): a bit per action of up to kMaxJoints joints.
+  struct WideVertex {
+    using Mask = std::uint64_t;
+    std::uint64_t edges_checked;
+    std::uint64_t edges_free;
+    std::uint8_t status;
+  };
+  using PackedRecords = KeyTable<Vertex>;
+  using InternedRecords = ChunkedVector<WideVertex>;
   /// The index of `config`'s record (stable; a reference is not, across an insertion).
-  std::uint32_t vertex(const int* config);
+  std::uint32_t vertex(const int* config) {
+    return interned_ ? vertexIn(wide_, config) : vertexIn(vertices_, config);
+  }
+  std::uint32_t vertexIn(PackedRecords& records, const int* config) {
+    return records.findOrInsert(lattice_.encode(config, 0));
+  }
+  std::uint32_t vertexIn(InternedRecords& records, const int* config);
+  /// The record of a state key of this problem.
+  std::uint32_t vertexIn(PackedRecords& records, StateKey state) {
+    return records.findOrInsert(lattice_.configurationKey(state));
+  }
+  std::uint32_t vertexIn(InternedRecords& /*records*/, StateKey state) {
+    return LatticeStates::rowOf(state);
+  }
+  /// Records for every interned row.
+  void growRecords() {
+    while (wide_.size() < states_->size()) wide_.push_back(WideVertex{0, 0, kUnknown});
+  }
+  StateKey internedKey(const int* config, int action);
   /// isFree and isMoveFree for a configuration whose record index is known: the eager
   /// search checks every edge of the state it expands, whose record successors() looked up.
-  bool isFree(std::uint32_t index, const int* config);
+  /// Over either form of records (one code for both).
+  template <class Records>
+  bool isFreeIn(Records& records, std::uint32_t index, const int* config);
   /// `end` is the record of the move's end if known, else kNoVertex.
-  bool isMoveFree(std::uint32_t index, const int* config, int action, std::uint32_t end);
+  template <class Records>
+  bool isMoveFreeIn(Records& records, std::uint32_t index, const int* config, int action,
+                    std::uint32_t end);
+  template <class Records>
+  bool isEdgeValidIn(Records& records, StateKey from, StateKey to);
+  void successorsInterned(int prev, std::vector<Successor>& out);
+  StateKey configurationKey(StateKey state) const {
+    return interned_ ? states_->configurationKey(state) : lattice_.configurationKey(state);
+  }
   bool checkConfiguration(const double* q);
 
   const Lattice& lattice_;
@@ -157,6 +244,8 @@ class LatticeProblem : public SearchProblem {
   LatticeProblemOptions options_;
   double max_ee_step_;
   bool keep_action_;
+  bool interned_;
+  std::shared_ptr<LatticeStates> states_;
   std::vector<int> scratch_, scratch2_;
   /// The state successors() last listed, its configuration and its successors by action
   /// (kNoKey where the move leaves the range), for isEdgeValid.
@@ -171,11 +260,13 @@ class LatticeProblem : public SearchProblem {
   StateKey named_key_ = kNoKey;
   StateKey goal_key_ = 0;  ///< a cfg goal's configuration, encoded with no action
   std::vector<int> expanded_config_;
-  std::array<StateKey, 32> expanded_successor_{};
-  std::array<std::uint32_t, 32> expanded_index_{};  ///< their records, if indexesStates()
+  std::array<StateKey, 2 * Lattice::kMaxJoints> expanded_successor_{};
+  /// Their records, if indexesStates() or interned.
+  std::array<std::uint32_t, 2 * Lattice::kMaxJoints> expanded_index_{};
   bool prefetch_;  ///< whether successors() prefetches their records' index entries
   std::vector<double> q_;
-  KeyTable<Vertex> vertices_;
+  PackedRecords vertices_;  ///< packed: by the configuration's key
+  InternedRecords wide_;    ///< interned: by the configuration's row
   std::optional<PrefixDistance> prefix_;
   std::optional<GoalSetDistance> goal_set_;
   std::function<bool()> stop_;
