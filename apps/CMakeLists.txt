@@ -38,5 +38,7 @@ target_link_libraries(mpm_cli_main PRIVATE mpm_cli mpm_bench mpm::render mpm_war
 # The lattice planners alone on many tasks, for docs/PERFORMANCE.md (not a test).
 add_executable(mpm_lattice_benchmark benchmarks/lattice_benchmark.cpp)
 target_link_libraries(mpm_lattice_benchmark PRIVATE mpm_cli mpm_warnings)
+add_executable(mpm_interned_memory_benchmark benchmarks/interned_memory_benchmark.cpp)
+target_link_libraries(mpm_interned_memory_benchmark PRIVATE mpm::lattice mpm_warnings)
 add_executable(mpm_checker_benchmark benchmarks/checker_benchmark.cpp)
 target_link_libraries(mpm_checker_benchmark PRIVATE mpm_bench mpm_warnings)

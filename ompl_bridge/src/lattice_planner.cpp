@@ -328,12 +328,12 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   std::unordered_map<StateKey, bool> goal_cache;
   LatticeConfig config(lattice.dof());
   // The forward search's keys, packed or interned (set below, before the search).
-  std::shared_ptr<LatticeStates> states;
+  std::shared_ptr<LatticeStates> keys;
   auto cached = [&](StateKey key, auto&& test) {
-    const StateKey at = states->configurationKey(key);
+    const StateKey at = keys->configurationKey(key);
     auto found = goal_cache.find(at);
     if (found == goal_cache.end()) {
-      states->configuration(key, config.data());
+      keys->configuration(key, config.data());
       toState(config, scratch.get());
       found = goal_cache.emplace(at, test(scratch.get())).first;
     }
@@ -364,7 +364,7 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
       }
     } else {
       auto distance = [&](StateKey key) {
-        states->configuration(key, config.data());
+        keys->configuration(key, config.data());
         return jointGaps(lattice, config, goal_q).sum;
       };
       // Within the tolerance (L1 in radians, as si->distance measures it) and joined to the
@@ -408,9 +408,9 @@ ob::PlannerStatus LatticePlanner::solve(const ob::PlannerTerminationCondition& p
   options.escalation.after = escalate_after_;
   options.escalation.both_directions = both_ways_;
   options.shortcut = shortcut_;
-  states = std::make_shared<LatticeStates>(lattice,
-                                           LatticeProblem::internsStates(lattice, options.problem));
-  hooks.states = states;
+  keys = std::make_shared<LatticeStates>(lattice,
+                                         LatticeProblem::internsStates(lattice, options.problem));
+  hooks.states = keys;
 
   // The path of lattice configurations from the exact start (joined to the lattice when off
   // it, otherwise in place of the lattice point: they differ by rounding only) to the exact

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "mjcf.h"
 #include "run_command.h"
 
 namespace mpm::test {
@@ -39,6 +40,37 @@ TEST(PlanCommand, JsonHasTheDocumentedShape) {
   }
   EXPECT_GT(j["stats"]["expansions"].get<int>(), 0);
   EXPECT_EQ(j["request"]["units"], 256);
+}
+
+// Chains of 10 and 20 unlimited links (interned states) on an empty map: the L1 distance
+// is the optimum, and the JSON's path ends at the goal's units.
+TEST(PlanCommand, PlansChainsOfTenAndTwentyLinks) {
+  for (int links : {10, 20}) {
+    SCOPED_TRACE(std::to_string(links) + " links");
+    const auto scene = std::filesystem::temp_directory_path() /
+                       ("mpm_plan_test_chain" + std::to_string(links) + ".xml");
+    std::ofstream(scene) << planarChain(links, 1.0, 0.01);
+    std::ostringstream start, goal;
+    goal.precision(17);
+    nlohmann::json goal_units = nlohmann::json::array();
+    int l1 = 0;
+    for (int i = 0; i < links; ++i) {
+      const int units = (i % 2 ? -1 : 1) * (1 + i % 3);
+      start << (i ? "," : "") << 0;
+      goal << (i ? "," : "") << units * 2 * M_PI / 256;
+      goal_units.push_back(units);
+      l1 += std::abs(units);
+    }
+    const auto r = runMpm("plan --scene " + scene.string() + " --start " + start.str() +
+                          " --goal " + goal.str() + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "solved");
+    EXPECT_EQ(j["cost"], static_cast<double>(l1));
+    ASSERT_EQ(j["path_units"].size(), static_cast<std::size_t>(l1) + 1);
+    EXPECT_EQ(j["path_units"].back(), goal_units);
+    std::filesystem::remove(scene);
+  }
 }
 
 // WA* paths are shortcut unless --no-shortcut; A* paths never are. The shortcut's statistics

@@ -82,11 +82,11 @@ INSTANTIATE_TEST_SUITE_P(
                  "render --out {out}.jpg",
                  2,
                  {"--out: '{out}.jpg' does not end in .png, .gif or .svg"}},
-        BadInput{"units_too_coarse",
+        BadInput{"units_too_few",
                  "plan --scene {scenes}/arm4_experiment.xml --units 2 --start 0,0,0,0 "
                  "--goal 0,0,0,0",
                  2,
-                 {"--units: 2: units must be an even number >= 4, got 2"}},
+                 {"--units: 2 is outside [4, 65536]"}},
         BadInput{"xy_tasks_never_solvable",
                  "tasks --kind xy --count 1 --solvable --goal-tolerance 0 --out {out}.json",
                  2,

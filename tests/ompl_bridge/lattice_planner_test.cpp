@@ -112,6 +112,59 @@ TEST_F(LatticePlannerTest, SolvesTheCfgTaskOnTheExperimentMap) {
             test::kCfgGoal);
 }
 
+// Chains of 10 and 20 links (their states are interned: packed keys do not fit 64 bits)
+// plan to cfg goals beside a ball: every move keeps the chain nearly straight and clear of
+// it, so the L1 distance is the optimum. The path and the recorded tree decode through the
+// plan's table of states; a goal tolerance's own test and heuristic decode keys too.
+TEST_F(LatticePlannerTest, PlansChainsOfTenAndTwentyLinks) {
+  for (int links : {10, 20}) {
+    SCOPED_TRACE(std::to_string(links) + " links");
+    const auto scene =
+        inlineScene(mpm::test::planarChain(links, 1.0, 0.01, sphere("ball", 0.5, 0.6, 0.1)));
+    const auto si = makeSpaceInformation(scene);
+    std::vector<double> start(links, 0.0), goal(links);
+    int l1 = 0;
+    for (int i = 0; i < links; ++i) {
+      const int units = (i % 2 ? -1 : 1) * (1 + i % 3);
+      goal[i] = units * kDelta;
+      l1 += std::abs(units);
+    }
+    auto ss = cfgSetup(si, start, goal);
+    ASSERT_EQ(ss->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION) << planner_->message();
+    EXPECT_EQ(planner_->latticeCost(), l1);
+    const og::PathGeometric& path = ss->getSolutionPath();
+    ASSERT_EQ(path.getStateCount(), static_cast<std::size_t>(l1) + 1);
+    expectValidAtEightChecks(si, path);
+    EXPECT_EQ(toJoints(*si->getStateSpace(), path.getState(path.getStateCount() - 1)), goal);
+
+    ob::PlannerData data(si);
+    planner_->getPlannerData(data);
+    ASSERT_EQ(data.numGoalVertices(), 1u);
+    EXPECT_GT(data.numVertices(), path.getStateCount());
+    std::vector<unsigned int> in;
+    unsigned int v = data.getGoalIndex(0);
+    for (std::size_t k = path.getStateCount(); k-- > 0;) {
+      const auto expected = toJoints(*si->getStateSpace(), path.getState(k));
+      const auto got = toJoints(*si->getStateSpace(), data.getVertex(v).getState());
+      for (int i = 0; i < links; ++i) EXPECT_NEAR(got[i], expected[i], 1e-12) << k;
+      if (k > 0) {
+        ASSERT_EQ(data.getIncomingEdges(v, in), 1u) << k;
+        v = in.front();
+      }
+    }
+    EXPECT_TRUE(data.isStartVertex(v));
+
+    // Within 2 units (L1) of the goal: 2 moves fewer. (Only at 10 links: the tolerance's
+    // heuristic falls short of the optimum by half a unit at every configuration of a
+    // shortest path, so A* closes all 27,648 of them at 10 links, over a billion at 20.)
+    if (links > 10) continue;
+    auto near = cfgSetup(si, start, goal);
+    planner_->setGoalTolerance(2.5 * kDelta);
+    ASSERT_EQ(near->solve(kTimeLimit), ob::PlannerStatus::EXACT_SOLUTION) << planner_->message();
+    EXPECT_EQ(planner_->latticeCost(), l1 - 2);
+  }
+}
+
 TEST_F(LatticePlannerTest, SolvesTheXyTaskOnTheExperimentMap) {
   const auto si = makeSpaceInformation(defaultScene());
   auto ss =

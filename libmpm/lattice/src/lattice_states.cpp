@@ -5,20 +5,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mpm/search/hash_slots.h"
+
 namespace mpm {
 namespace {
 
 constexpr std::size_t kChunkBytes = std::size_t{2} << 20;
-
-/// splitmix64's finalizer, as KeyTable's: rows of small values hash badly unmixed.
-std::uint64_t mix(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x;
-}
 
 }  // namespace
 
@@ -87,12 +79,12 @@ std::uint64_t LatticeStates::hashRow(const unsigned char* in) const {
   for (; i + 8 <= row_bytes_; i += 8) {
     std::uint64_t word;
     std::memcpy(&word, in + i, 8);
-    h = mix(h ^ word);
+    h = mixBits(h ^ word);
   }
   if (i < row_bytes_) {
     std::uint64_t word = 0;
     std::memcpy(&word, in + i, row_bytes_ - i);
-    h = mix(h ^ word);
+    h = mixBits(h ^ word);
   }
   return h;
 }
@@ -136,17 +128,7 @@ std::uint32_t LatticeStates::intern(const int* config, bool& inserted) {
 }
 
 void LatticeStates::grow() {
-  std::vector<Slot, LargePageAllocator<Slot>> old(2 * slots_.size(), Slot{kNone, 0});
-  old.swap(slots_);
-  mask_ = slots_.size() - 1;
-  const bool tag_is_home = mask_ <= std::numeric_limits<std::uint32_t>::max();
-  for (const Slot& slot : old) {
-    if (slot.index == kNone) continue;
-    std::size_t i =
-        tag_is_home ? slot.tag & mask_ : static_cast<std::size_t>(hashRow(row(slot.index))) & mask_;
-    while (slots_[i].index != kNone) i = (i + 1) & mask_;
-    slots_[i] = slot;
-  }
+  doubleSlots(slots_, mask_, [this](std::uint32_t index) { return hashRow(row(index)); });
 }
 
 std::size_t LatticeStates::bytes() const {

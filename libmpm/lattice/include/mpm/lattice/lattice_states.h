@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "mpm/lattice/lattice.h"
-#include "mpm/search/large_page_allocator.h"
+#include "mpm/search/hash_slots.h"
 
 namespace mpm {
 
@@ -93,11 +93,8 @@ class LatticeStates {
 
  private:
   static constexpr StateKey kActionMask = (StateKey{1} << kActionBits) - 1;
-  static constexpr std::uint32_t kNone = 0xffffffffu;
-  struct Slot {
-    std::uint32_t index;  ///< kNone if empty
-    std::uint32_t tag;    ///< low hash bits: the home of arrays up to 2^32 slots
-  };
+  static constexpr std::uint32_t kNone = HashSlot::kEmpty;
+  using Slot = HashSlot;
 
   const unsigned char* row(std::uint32_t index) const {
     return chunks_[index >> chunk_shift_].get() + (index & chunk_mask_) * row_bytes_;
@@ -119,7 +116,7 @@ class LatticeStates {
   int chunk_shift_ = 0;
   std::size_t chunk_mask_ = 0;
   std::size_t rows_ = 0;
-  std::vector<Slot, LargePageAllocator<Slot>> slots_;
+  HashSlots slots_;
   std::size_t mask_ = 0;
 };
 

@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "mpm/search/chunked_vector.h"
+#include "mpm/search/hash_slots.h"
 #include "mpm/search/large_page_allocator.h"
 #include "mpm/search/search_problem.h"
 
@@ -197,41 +198,14 @@ class KeyTable {
   }
 
  private:
-  struct Slot {
-    std::uint32_t index;  ///< kNone if empty
-    std::uint32_t tag;    ///< low hash bits: most mismatches are rejected without a record read
-  };
+  using Slot = HashSlot;
+  static_assert(HashSlot::kEmpty == kNone, "an empty slot names no record");
 
-  /// splitmix64's finalizer: lattice keys are packed small integers whose low bits alone
-  /// would cluster badly under linear probing.
-  static std::uint64_t mix(std::uint64_t x) {
-    x ^= x >> 30;
-    x *= 0xbf58476d1ce4e5b9ULL;
-    x ^= x >> 27;
-    x *= 0x94d049bb133111ebULL;
-    x ^= x >> 31;
-    return x;
-  }
+  static std::uint64_t mix(std::uint64_t x) { return mixBits(x); }
 
-  /// Doubles the slots, re-placing the old slots in their order rather than the records in
-  /// theirs. A slot's home in the new array is its home in the old one or that plus the old
-  /// size, so the writes run through the new array as two streams instead of landing at
-  /// random: measured on a 4-link search, re-placing 4 M records by record order took
-  /// 160-175 ms (a cache miss each), a stall that no clock poll can interrupt. The tag holds
-  /// the low 32 hash bits, the home, for every array of up to 2^32 slots; the 2^33-slot array
-  /// that a table of more than 2^31 records needs hashes its keys again.
+  /// Doubles the slots (doubleSlots: in their order, two streams of writes).
   void grow() {
-    std::vector<Slot, LargePageAllocator<Slot>> old(2 * slots_.size(), Slot{kNone, 0});
-    old.swap(slots_);
-    mask_ = slots_.size() - 1;
-    const bool tag_is_home = mask_ <= std::numeric_limits<std::uint32_t>::max();
-    for (const Slot& slot : old) {
-      if (slot.index == kNone) continue;
-      std::size_t i = tag_is_home ? slot.tag & mask_
-                                  : static_cast<std::size_t>(mix(records_[slot.index].key)) & mask_;
-      while (slots_[i].index != kNone) i = (i + 1) & mask_;
-      slots_[i] = slot;
-    }
+    doubleSlots(slots_, mask_, [this](std::uint32_t index) { return mix(records_[index].key); });
   }
 
   ChunkedVector<Record> records_;
