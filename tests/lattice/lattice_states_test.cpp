@@ -174,7 +174,7 @@ TEST_P(InternedEqualsPacked, SameSearches) {
     for (const CostModel& cost : {CostModel::unit(), CostModel::smooth(0.5)}) {
       for (const Planner& planner : kPlanners) {
         for (bool escalate : {false, true}) {
-          if (escalate && (planner.anytime || trial % 2 == 1)) continue;
+          if (escalate && trial % 2 == 1) continue;
           SCOPED_TRACE(std::string(planner.name) + " trial " + std::to_string(trial) + " " +
                        cost.name() + (escalate ? " escalating" : ""));
           const LatticePlan packed = plan(lattice, arm, task, planner, cost, false, escalate);
@@ -197,7 +197,7 @@ INSTANTIATE_TEST_SUITE_P(Lattices, InternedEqualsPacked,
                          });
 
 // The search from the goal answers some of the escalating runs above: make sure one does,
-// so that the backward keys' translation is exercised.
+// so that the backward keys' translation is exercised (A*'s, and ARA*'s proof run).
 TEST(InternedEqualsPacked, BackwardAnswerIsTranslated) {
   const Lattice lattice(16, test::toyJointRanges(4));
   std::mt19937 rng(5);
@@ -207,12 +207,13 @@ TEST(InternedEqualsPacked, BackwardAnswerIsTranslated) {
     LatticeTask task;
     task.start = randomFree(rng, lattice, arm);
     task.goal = ConfigurationGoal{randomFree(rng, lattice, arm)};
-    const LatticePlan packed =
-        plan(lattice, arm, task, kPlanners[0], CostModel::unit(), false, true);
-    const LatticePlan interned =
-        plan(lattice, arm, task, kPlanners[0], CostModel::unit(), true, true);
-    expectSamePlan(packed, interned);
-    backward = interned.backward && interned.search.status == SearchStatus::kSolved;
+    for (const Planner& planner : {kPlanners[0], kPlanners[3]}) {  // A*, ARA*
+      SCOPED_TRACE(planner.name);
+      const LatticePlan packed = plan(lattice, arm, task, planner, CostModel::unit(), false, true);
+      const LatticePlan interned = plan(lattice, arm, task, planner, CostModel::unit(), true, true);
+      expectSamePlan(packed, interned);
+      backward |= interned.backward && interned.search.status == SearchStatus::kSolved;
+    }
   }
   EXPECT_TRUE(backward);
 }

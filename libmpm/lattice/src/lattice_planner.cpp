@@ -113,8 +113,13 @@ SearchResult searchBothWays(const SearchDirection& forward, const SearchDirectio
     result.stats.memory_bytes = own.memory_bytes + ways[1 - next].last.stats.memory_bytes;
     if (next == 1) {
       // Unit moves and their checks are the same both ways (isReversible): the backward
-      // path read from its end is a forward path of the same cost.
+      // path read from its end is a forward path of the same cost. In the forward
+      // problem's keys (interned keys are each problem's own); reversible problems' keys
+      // keep no action.
       std::reverse(result.path.begin(), result.path.end());
+      for (StateKey& key : result.path) {
+        key = forward.problem.stateKey(backward.problem.configuration(key).data(), 0);
+      }
       if (outcome) outcome->backward = result.status == SearchStatus::kSolved;
     }
     return result;
@@ -397,13 +402,6 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
   }
   plan.escalated = outcome.escalated;
   plan.backward = outcome.backward;
-  if (plan.backward) {
-    // The path in the forward problem's keys, for the shortcut and whoever decodes it
-    // (plan.states). Reversible problems' keys keep no action.
-    for (StateKey& key : plan.search.path) {
-      key = problem.stateKey(backward_problem->configuration(key).data(), 0);
-    }
-  }
   plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
   if (recorder) plan.tree = recorder->takeTreeEdges();
   plan.search_cost = plan.search.cost;

@@ -185,8 +185,8 @@ using BackwardFactory = std::function<SearchDirection()>;
 /// Which ways searchWithEscalation searched.
 struct EscalationOutcome {
   bool escalated = false;  ///< started over with the wider prefix heuristic
-  /// The result is the backward search's: its path is given start first, as that
-  /// problem's keys (equal to the forward problem's only if the states are packed).
+  /// The result is the backward search's (its path given start first, in the forward
+  /// problem's keys).
   bool backward = false;
 };
 
