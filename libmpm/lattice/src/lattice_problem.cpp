@@ -218,7 +218,8 @@ void LatticeProblem::successors(StateKey state, std::vector<Successor>& out) {
     const int saved = config[i];
     expanded_successor_[a] = kNoKey;
     if (lattice_.applyAction(config, a)) {
-      expanded_successor_[a] = stateKey(config, a);
+      // Packed here (successorsInterned is the other form): no test of the form per move.
+      expanded_successor_[a] = lattice_.encode(config, keep_action_ ? a : 0);
       next->state = expanded_successor_[a];
       next->cost = options_.cost.cost(a, prev, none);
       if (prefetch_) vertices_.prefetch(next->state);
@@ -260,11 +261,6 @@ void LatticeProblem::successorsInterned(int prev, std::vector<Successor>& out) {
     expanded_index_[a] = row;
   }
   growRecords();
-}
-
-bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
-  if (interned_) return isEdgeValidIn(wide_, from, to);
-  return isEdgeValidIn(vertices_, from, to);
 }
 
 template <class Records>
@@ -310,6 +306,11 @@ bool LatticeProblem::isEdgeValidIn(Records& vertices, StateKey from, StateKey to
     return isMoveFree(scratch_.data(), static_cast<int>(2 * i + (up ? 0 : 1)));
   }
   return true;  // not reached for successors: every move changes one joint
+}
+
+bool LatticeProblem::isEdgeValid(StateKey from, StateKey to) {
+  if (interned_) return isEdgeValidIn(wide_, from, to);
+  return isEdgeValidIn(vertices_, from, to);
 }
 
 double LatticeProblem::goalDistance(const int* config) {

@@ -230,8 +230,10 @@ class LatticeProblem : public SearchProblem {
   template <class Records>
   bool isMoveFreeIn(Records& records, std::uint32_t index, const int* config, int action,
                     std::uint32_t end);
+  /// Inlined into isEdgeValid, which the search calls per edge: the packed form's hot
+  /// path pays no call more than before there were two forms.
   template <class Records>
-  bool isEdgeValidIn(Records& records, StateKey from, StateKey to);
+  [[gnu::always_inline]] inline bool isEdgeValidIn(Records& records, StateKey from, StateKey to);
   void successorsInterned(int prev, std::vector<Successor>& out);
   StateKey configurationKey(StateKey state) const {
     return interned_ ? states_->configurationKey(state) : lattice_.configurationKey(state);
