@@ -64,7 +64,7 @@ void BadInputFiles::writeAll() {
         replaced(arm, "</mujoco>",
                  R"(<equality><joint name="mimic" joint1="joint2" joint2="joint1"/></equality>)"
                  R"(</mujoco>)"));
-  write("eight_hinges.xml", planarArm(8, 0.25, ""));
+  write("too_many_hinges.xml", planarArm(33, 0.25, ""));
   std::ifstream ur5e_file(std::string(MPM_SCENES_DIR) + "/robots/ur5e.xml");
   std::string ur5e((std::istreambuf_iterator<char>(ur5e_file)), {});
   // A ball joint has 4 qpos values: the home keyframe would no longer fit.

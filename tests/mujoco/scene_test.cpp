@@ -149,11 +149,11 @@ TEST_F(SceneTest, RejectsTendonsEqualitiesAndTooManyJoints) {
       errorOf(SceneSource::fromString(with("<equality><weld body1=\"link3\"/></equality>")));
   EXPECT_TRUE(contains(weld, "equality constraint '0' ties body 'link3' to body 'world'"));
 
-  // Eight hinges: the eighth is named. Seven load.
-  const std::string seven = planarArm(static_cast<int>(Scene::kMaxJoints), 0.25, "");
-  EXPECT_EQ(Scene::load(SceneSource::fromString(seven))->dof(), Scene::kMaxJoints);
-  const std::string eight = errorOf(SceneSource::fromString(planarArm(8, 0.25, "")));
-  EXPECT_TRUE(contains(eight, "joint 'joint8' is hinge 8 of 8; mpm plans for up to 7 joints"));
+  // 33 hinges: the 33rd is named. 32 load.
+  const std::string most = planarArm(static_cast<int>(Scene::kMaxJoints), 0.25, "");
+  EXPECT_EQ(Scene::load(SceneSource::fromString(most))->dof(), Scene::kMaxJoints);
+  const std::string more = errorOf(SceneSource::fromString(planarArm(33, 0.25, "")));
+  EXPECT_TRUE(contains(more, "joint 'joint33' is hinge 33 of 33; mpm plans for up to 32 joints"));
 }
 
 TEST_F(SceneTest, BadFilesNameTheFile) {

@@ -210,7 +210,7 @@ void Scene::findArm() {
     if (static_cast<std::size_t>(j) >= kMaxJoints) {
       throw SceneError(where + ": joint '" + jname + "' is hinge " + std::to_string(j + 1) +
                        " of " + std::to_string(m->njnt) + "; mpm plans for up to " +
-                       std::to_string(kMaxJoints) + " joints (the lattice's 64-bit state key)");
+                       std::to_string(kMaxJoints) + " joints");
     }
     ArmJoint joint;
     joint.name = jname;

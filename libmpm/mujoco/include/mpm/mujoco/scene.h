@@ -51,11 +51,9 @@ struct ArmJoint {
 
 class Scene {
  public:
-  /// The most joints an arm may have: seven joints of a full turn at
-  /// Lattice::kDefaultUnits and the previous action fill 60 bits of the lattice's 64-bit
-  /// state key; eight would need 69. (Wider ranges or finer lattices may fit fewer: the
-  /// lattice checks its own key.)
-  static constexpr std::size_t kMaxJoints = 7;
+  /// The most joints an arm may have: the lattice's (its states are packed keys up to
+  /// seven joints at Lattice::kDefaultUnits, interned beyond).
+  static constexpr std::size_t kMaxJoints = Lattice::kMaxJoints;
 
   /// Throws SceneError with a message naming the file and the problem.
   static std::shared_ptr<const Scene> load(const SceneSource& source);
