@@ -1,5 +1,6 @@
 // `mpm plan` end to end: JSON shape, exit codes and the message of every bad input.
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <cmath>
 #include <filesystem>
@@ -217,7 +218,7 @@ INSTANTIATE_TEST_SUITE_P(
     Cli, PlanBadInput,
     ::testing::Values(
         BadInput{"--goal 0,0", 2, "--start is required"},
-        BadInput{"--start 0,0", 2, "exactly one of --goal and --goal-xy"},
+        BadInput{"--start 0,0", 2, "exactly one of --goal, --goal-xy, --goal-xyz and --goal-pose"},
         BadInput{"--start 0,0 --goal 1,1 --goal-xy 1,1", 2, "exactly one"},
         BadInput{"--start 0,nan --goal 1,1", 2, "--start value 1: 'nan'"},
         BadInput{"--start 0,0 --goal 1,inf", 2, "--goal value 1: 'inf'"},
@@ -240,7 +241,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"--start 0,0 --goal 1,1 --smoothness 1", 2, "--cost smooth only"},
         BadInput{"--start 0,0 --goal-xy 1 --goal-tolerance 0.1", 2, "two numbers"},
         BadInput{"--start 0,0 --goal-xy 1,1 --goal-tolerance -0.1", 2, "--goal-tolerance: -0.1"},
-        BadInput{"--start 0,0 --goal 1,1 --goal-tolerance 0.1", 2, "--goal-xy only"},
+        BadInput{"--start 0,0 --goal 1,1 --goal-tolerance 0.1", 2,
+                 "applies to --goal-xy, --goal-xyz and --goal-pose only"},
+        BadInput{"--start 0,0 --goal-xy 1,1 --orientation-tolerance 0.1", 2,
+                 "--orientation-tolerance applies to --goal-pose only"},
+        BadInput{"--start 0,0 --goal-xyz 1,1", 2, "--goal-xyz takes three numbers"},
+        BadInput{"--start 0,0 --goal-xyz 1,nan,0", 2, "--goal-xyz value 1: 'nan'"},
+        BadInput{"--start 0,0 --goal-pose 1,1,0,1,0,0", 2, "--goal-pose takes seven numbers"},
+        BadInput{"--start 0,0 --goal-pose 1,1,0,0,0,0,0", 2,
+                 "--goal-pose 1,1,0,0,0,0,0: the orientation quaternion (0, 0, 0, 0) is zero"},
+        BadInput{"--start 0,0 --goal-pose 1,1,0,1,0,0,0 --orientation-tolerance -1", 2,
+                 "--orientation-tolerance: -1"},
         BadInput{"--start 0,0 --goal 1,1 --time-limit -1", 2, "--time-limit: -1"},
         BadInput{"--start 0,0 --goal 1,1 --time-limit nan", 2, "'nan' is not a finite"},
         BadInput{"--start 0,0 --goal 1,1 --memory-limit 0", 2, "--memory-limit: 0"},
@@ -278,14 +289,20 @@ TEST(PlanCommand, AnytimeListsEverySolution) {
     EXPECT_EQ(j["request"]["initial_weight"], 4.0);
     EXPECT_EQ(j["request"]["weight_step"], 1.0);
     const auto& solutions = j["solutions"];
-    ASSERT_EQ(solutions.size(), 4u);
+    ASSERT_GE(solutions.size(), 2u);
+    EXPECT_EQ(solutions.front()["weight"], 4.0);
     for (std::size_t i = 0; i < solutions.size(); ++i) {
       const auto& s = solutions[i];
       for (const char* key :
            {"weight", "bound", "cost", "expansions", "proven_optimal", "time_ms"}) {
         EXPECT_TRUE(s.contains(key)) << key;
       }
-      EXPECT_EQ(s["weight"], 4.0 - static_cast<double>(i));
+      if (i > 0) {  // a step below the last weight, or below its bound if that is lower
+        const auto& last = solutions[i - 1];
+        EXPECT_EQ(s["weight"], std::max(1.0, std::min(last["weight"].get<double>(),
+                                                      last["bound"].get<double>()) -
+                                                 1.0));
+      }
       EXPECT_LE(s["cost"].get<double>(), s["weight"].get<double>() * 570.0);
       EXPECT_EQ(s["proven_optimal"], i + 1 == solutions.size());
       if (i > 0) {
