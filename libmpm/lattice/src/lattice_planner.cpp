@@ -115,8 +115,13 @@ SearchResult searchBothWays(const SearchDirection& forward, const SearchDirectio
     result.stats.memory_bytes = own.memory_bytes + ways[1 - next].last.stats.memory_bytes;
     if (next == 1) {
       // Unit moves and their checks are the same both ways (isReversible): the backward
-      // path read from its end is a forward path of the same cost.
+      // path read from its end is a forward path of the same cost. In the forward
+      // problem's keys (interned keys are each problem's own); reversible problems' keys
+      // keep no action.
       std::reverse(result.path.begin(), result.path.end());
+      for (StateKey& key : result.path) {
+        key = forward.problem.stateKey(backward.problem.configuration(key).data(), 0);
+      }
       if (outcome) outcome->backward = result.status == SearchStatus::kSolved;
     }
     return result;
@@ -320,11 +325,12 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
   if (cfg) requireOnLattice(lattice, cfg->config, "goal");
   requireValid(options.shortcut_limits);
   const double step = maxEndEffectorStep(reach.from_joint, lattice.delta());
-  LatticeProblem problem(lattice, checker, task.goal, options.problem, step);
+  LatticeProblem problem(lattice, checker, task.goal, options.problem, step, hooks.states);
   const std::uint64_t checks_before = checker.collisionChecks();
 
   LatticePlan plan;
   plan.start_key = problem.startKey(task.start);
+  plan.states = problem.sharedStates();
   auto invalid = [&](SearchStatus status, std::string message) {
     plan.search.status = status;
     plan.search.stats.collision_checks = checker.collisionChecks() - checks_before;
@@ -419,7 +425,7 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     if (hooks.on_solution) {
       on_solution = [&](const AnytimeSolution& solution) {
         std::vector<LatticeConfig> path;
-        for (StateKey key : solution.path) path.push_back(lattice.decode(key));
+        for (StateKey key : solution.path) path.push_back(problem.configuration(key));
         hooks.on_solution(solution, path);
       };
     }
@@ -449,7 +455,7 @@ LatticePlan planOnLattice(const Lattice& lattice, ArmChecker& checker, const Arm
     plan.shortcut = shortcutPath(problem, plan.search.path, limits);
     plan.search.cost = plan.shortcut->cost_after;
   }
-  for (StateKey key : plan.search.path) plan.path.push_back(lattice.decode(key));
+  for (StateKey key : plan.search.path) plan.path.push_back(problem.configuration(key));
   switch (plan.search.status) {
     case SearchStatus::kSolved:
       break;
