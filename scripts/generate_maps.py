@@ -24,6 +24,12 @@ Conventions (scenes/README.md explains them; tests/scenes/scene_files_test.cpp c
 - Every map keeps the base free: the nearest point of every obstacle is farther than
   BASE_CLEARANCE from the z axis (measured in the xy plane).
 
+Horn scenes (horn/hornN.xml, tasks/hornN.json, n = 5, 10, 15, 20): OMPL 1.5.2's kinematic
+chain benchmark (demos/KinematicChain.h, createHornEnvironment(n, ln(n) / n)) as MJCF, written
+from the formulas of issue 23 (horn_walls below), not from OMPL's code. Each file is a whole
+scene: a chain of n capsule links of length 1/n (radius HORN_LINK_RADIUS), every hinge
+unlimited, and the horn's 2 (n - 1) wall segments as boxes HORN_WALL_THICKNESS thick.
+
 Maps and how they were made:
 - experiment: the paper's experiment map ("first map with a ball on top"), obstacles 0-16
   of the table in /work/shared/docs/PAPER.md, copied exactly.
@@ -314,6 +320,118 @@ def rotated_robot_xml(n, link_type):
     return text
 
 
+# ---- The horn: OMPL's KinematicChain benchmark ------------------------------------------
+# OMPL's segments have no width. Ours must: a link is a capsule of radius HORN_LINK_RADIUS
+# and a wall a box HORN_WALL_THICKNESS thick centred on OMPL's segment, so a link's axis
+# collides when it comes closer than 0.002 + 0.002 = 0.004 to a wall's segment, and the
+# channel (2 eps wide at its mouth, 2 ln(n) / n) narrows by 0.008 (1.2 % at n = 5, 2.7 % at
+# n = 20). Two non-adjacent links collide when their axes come closer than 0.004, where
+# OMPL's test needs them to cross.
+HORN_SIZES = (5, 10, 15, 20)
+HORN_LINK_RADIUS = 0.002
+HORN_WALL_THICKNESS = 0.004
+HORN_UNITS = 256  # the lattice resolution of the horn's task files
+
+
+def horn_eps(n):
+    return math.log(n) / n
+
+
+def horn_walls(n):
+    """The horn's wall segments ((x0, y0), (x1, y1)), outer wall first, then inner: each wall
+    starts at (1/n, -eps) (outer) or (1/n, +eps) (inner) and has n - 1 segments, the k-th
+    (k = 1..n-1) at heading k pi / n, of length (1 + pi eps) / n (outer) or (1 - pi eps) / n
+    (inner)."""
+    eps, w = horn_eps(n), 1.0 / n
+    walls = []
+    for y0, scale in ((-eps, w * (1 + math.pi * eps)), (eps, w * (1 - math.pi * eps))):
+        x, y, theta = w, y0, 0.0
+        for _ in range(n - 1):
+            theta += math.pi / n
+            nx, ny = x + math.cos(theta) * scale, y + math.sin(theta) * scale
+            walls.append(((x, y), (nx, ny)))
+            x, y = nx, ny
+    return walls
+
+
+def horn_start_goal(n):
+    """OMPL's demo: the start lays the chain along the channel, the goal folds it out of the
+    horn's mouth (joint 1 at pi - 0.001, the rest straight)."""
+    return [0.0] + [math.pi / n] * (n - 1), [math.pi - 0.001] + [0.0] * (n - 1)
+
+
+def nearest_lattice(q, units):
+    """Lattice::nearestIndex for a wrapping joint: the nearest value, in [-units/2, units/2)."""
+    k = int(math.floor(q / (2 * math.pi / units) + 0.5))
+    return (k + units // 2) % units - units // 2
+
+
+def horn_xml(n):
+    length = 1.0 / n
+    walls = horn_walls(n)
+    lines = [
+        HEADER,
+        "<!-- OMPL's KinematicChain horn, n = %d (demos/KinematicChain.h, eps = ln(n)/n = %s): "
+        "%d capsule links of length 1/%d, radius %s, in the plane z = %s; every hinge unlimited "
+        "(wraps); walls as boxes %s thick centred on OMPL's segments. -->\n"
+        % (n, fmt(horn_eps(n)), n, n, fmt(HORN_LINK_RADIUS), fmt(ARM_PLANE_Z),
+           fmt(HORN_WALL_THICKNESS)),
+        '<mujoco model="horn%d">\n' % n,
+        "  <!-- Radians: the walls' headings are written as the doubles they are. -->\n",
+        '  <compiler angle="radian"/>\n',
+        '  <statistic center="0.3 0.3 0" extent="1.2"/>\n',
+        "  <worldbody>\n",
+        '    <light name="top_light" directional="true" pos="0 0 4" dir="0 0 -1" '
+        'diffuse="0.5 0.5 0.5" specular="0.1 0.1 0.1"/>\n',
+    ]
+    for i, ((x0, y0), (x1, y1)) in enumerate(walls):
+        side, k = ("outer", i + 1) if i < n - 1 else ("inner", i - n + 2)
+        half = math.hypot(x1 - x0, y1 - y0) / 2
+        lines.append('    <geom name="%s_wall_%d" type="box" size="%s %s %s" pos="%s" '
+                     'euler="0 0 %s" rgba="%s"/>\n'
+                     % (side, k, fmt(half), fmt(HORN_WALL_THICKNESS / 2), fmt(BOX_HALF_HEIGHT),
+                        vec(((x0 + x1) / 2, (y0 + y1) / 2, 0)), fmt(k * math.pi / n),
+                        OBSTACLE_RGBA))
+    indent = "    "
+    for k in range(1, n + 1):
+        pos = "0 0 %s" % fmt(ARM_PLANE_Z) if k == 1 else "%s 0 0" % fmt(length)
+        lines.append('%s<body name="link%d" pos="%s">\n' % (indent, k, pos))
+        inner = indent + "  "
+        lines.append('%s<joint name="joint%d" type="hinge" axis="0 0 1" limited="false" '
+                     'damping="1"/>\n' % (inner, k))
+        lines.append('%s<geom name="link%d_geom" type="capsule" fromto="0 0 0 %s 0 0" size="%s" '
+                     'rgba="%s"/>\n' % (inner, k, fmt(length), fmt(HORN_LINK_RADIUS), ARM_RGBA))
+        if k == n:
+            lines.append('%s<site name="ee" pos="%s 0 0" size="0.005" rgba="%s"/>\n'
+                         % (inner, fmt(length), EE_RGBA))
+        indent = inner
+    for k in range(n, 0, -1):
+        indent = indent[:-2]
+        lines.append("%s</body>\n" % indent)
+    lines += ["  </worldbody>\n", "</mujoco>\n"]
+    return "".join(lines)
+
+
+def horn_tasks_json(n):
+    """The demo's one task in the task-set format (docs/TASKS.md): the nearest lattice values
+    at HORN_UNITS, and the exact configurations in radians, which are off the lattice (pi / n
+    is a lattice value only where n divides HORN_UNITS / 2)."""
+    start, goal = horn_start_goal(n)
+
+    def ints(q):
+        return "[" + ",".join(str(nearest_lattice(v, HORN_UNITS)) for v in q) + "]"
+
+    def reals(q):
+        return "[" + ",".join(repr(float(v)) for v in q) + "]"
+    scene = ('{"description":"OMPL\'s KinematicChain horn, n = %d","scene":"scenes/horn/horn%d.xml",'
+             '"joints":%d,"units":%d}' % (n, n, n, HORN_UNITS))
+    task = ('{"id":0,"kind":"cfg","start":%s,"goal":%s,"start_radians":%s,"goal_radians":%s}'
+            % (ints(start), ints(goal), reals(start), reals(goal)))
+    return ('{\n  "format": "mpm-task-set",\n  "version": 1,\n  "scene": %s,\n'
+            '  "generator": {"source":"scripts/generate_maps.py","kind":"cfg","count":1},\n'
+            '  "tasks": [\n    %s\n  ]\n}\n' % (scene, task))
+
+
 def scene_xml(model, robot, map_name, description):
     return "".join([
         HEADER,
@@ -350,6 +468,9 @@ def all_files():
         files["arm%d_experiment.xml" % n] = scene_xml(
             "arm%d_experiment" % n, "arm%d" % n, "experiment",
             "The %d-link capsule arm on the paper's experiment map." % n)
+    for n in HORN_SIZES:
+        files["horn/horn%d.xml" % n] = horn_xml(n)
+        files["tasks/horn%d.json" % n] = horn_tasks_json(n)
     return files
 
 
