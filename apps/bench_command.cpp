@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "bench/planner_specs.h"
@@ -64,7 +65,9 @@ const char kUsage[] =
     "  --seed S            OMPL's random seed (default 1)\n"
     "  --first N           only the first N tasks of the set\n"
     "  --no-report         write the logs only (for shards: merge and report afterwards)\n"
-    "The scene defaults to the one the task set was made for.\n"
+    "The scene defaults to the one the task set was made for. A task's start_radians and\n"
+    "goal_radians, where given, are its exact start and goal. Where the lattice cannot hold\n"
+    "the scene, the lattice planners are skipped, each with the lattice's reason.\n"
     "scene options:\n";
 
 struct Shard {
@@ -148,7 +151,7 @@ int runBench(const std::vector<std::string>& argv) {
   const auto seed = static_cast<std::uint_fast32_t>(args.integer("seed", 1, 1, 4294967295L));
   const Shard shard = parseShard(args.text("shard"));
   const long first = args.integer("first", -1, 1, 1L << 40);
-  const std::vector<PlannerSpec> specs = parsePlannerList(*args.text("planners"));
+  std::vector<PlannerSpec> specs = parsePlannerList(*args.text("planners"));
   for (const PlannerSpec& spec : specs) {
     for (const char* fixed : {"units", "checks_per_step"}) {
       if (spec.params.count(fixed)) {
@@ -174,8 +177,54 @@ int runBench(const std::vector<std::string>& argv) {
       std::static_pointer_cast<bridge::MujocoStateValidityChecker>(si->getStateValidityChecker())
           ->checker()
           .describe();
-  const Lattice lattice(units, scene->jointRanges());
-  cli::requireOnLattice(set, lattice, tasks_file);
+  // A scene the lattice cannot hold (too many joints for its key, say) still runs the
+  // sampling planners; the lattice planners are left out, each with the lattice's reason.
+  std::optional<Lattice> lattice;
+  std::string no_lattice;
+  try {
+    lattice.emplace(units, scene->jointRanges());
+  } catch (const std::invalid_argument& e) {
+    no_lattice = e.what();
+  }
+  std::string skipped;
+  if (!lattice) {
+    std::vector<PlannerSpec> kept;
+    for (const PlannerSpec& spec : specs) {
+      if (!isLatticePlanner(spec)) {
+        kept.push_back(spec);
+        continue;
+      }
+      std::cerr << "mpm bench: skipped " << spec.text << ": " << no_lattice << std::endl;
+      skipped += (skipped.empty() ? "" : "; ") + spec.text;
+    }
+    if (kept.empty()) {
+      throw cli::UsageError(
+          "--planners: every planner is a lattice planner, and the lattice "
+          "cannot hold this scene: " +
+          no_lattice);
+    }
+    specs = kept;
+    skipped += ": " + no_lattice;
+  }
+  if (lattice) cli::requireOnLattice(set, *lattice, tasks_file);
+  // The exact start and goal: as the task gives them in radians, else its lattice values.
+  auto exact = [&](const std::optional<std::vector<double>>& radians, const LatticeConfig& config,
+                   std::size_t index, const char* field) {
+    if (radians) return *radians;
+    if (!lattice) {
+      throw TaskFileError(tasks_file + ": tasks[" + std::to_string(index) + "]." + field +
+                          "_radians: missing, and without a lattice (" + no_lattice +
+                          ") the lattice values cannot be read");
+    }
+    return lattice->toRadians(config);
+  };
+  std::vector<std::vector<double>> starts, goals;
+  for (std::size_t i = 0; i < set.tasks.size(); ++i) {
+    const TaskRecord& r = set.tasks[i];
+    starts.push_back(exact(r.start_radians, r.task.start, i, "start"));
+    const auto* cfg = std::get_if<ConfigurationGoal>(&r.task.goal);
+    goals.push_back(cfg ? exact(r.goal_radians, cfg->config, i, "goal") : std::vector<double>{});
+  }
   // Planners are made once here so that a bad parameter fails before any run.
   for (const PlannerSpec& spec : specs) makePlanner(spec, si);
 
@@ -186,25 +235,25 @@ int runBench(const std::vector<std::string>& argv) {
     throw std::runtime_error("cannot create the output folder '" + out.string() +
                              "': " + ec.message());
   }
-  std::vector<const TaskRecord*> mine;
+  std::vector<std::size_t> mine;
   const std::size_t count =
       first > 0 ? std::min<std::size_t>(set.tasks.size(), first) : set.tasks.size();
   for (std::size_t i = 0; i < count; ++i) {
-    if (static_cast<int>(i % shard.count) == shard.index) mine.push_back(&set.tasks[i]);
+    if (static_cast<int>(i % shard.count) == shard.index) mine.push_back(i);
   }
 
   const bool show = ::isatty(STDERR_FILENO);
   const auto begin = std::chrono::steady_clock::now();
   std::vector<fs::path> logs;
   for (std::size_t k = 0; k < mine.size(); ++k) {
-    const TaskRecord& task = *mine[k];
+    const TaskRecord& task = set.tasks[mine[k]];
     auto ss = std::make_shared<og::SimpleSetup>(si);
     ob::ScopedState<> start(si->getStateSpace());
-    bridge::copyFromJoints(*si->getStateSpace(), lattice.toRadians(task.task.start), start.get());
+    bridge::copyFromJoints(*si->getStateSpace(), starts[mine[k]], start.get());
     std::string kind;
-    if (const auto* cfg = std::get_if<ConfigurationGoal>(&task.task.goal)) {
+    if (std::holds_alternative<ConfigurationGoal>(task.task.goal)) {
       ob::ScopedState<> goal(si->getStateSpace());
-      bridge::copyFromJoints(*si->getStateSpace(), lattice.toRadians(cfg->config), goal.get());
+      bridge::copyFromJoints(*si->getStateSpace(), goals[mine[k]], goal.get());
       ss->setStartAndGoalStates(start, goal);
       kind = "cfg";
     } else {
@@ -224,6 +273,9 @@ int runBench(const std::vector<std::string>& argv) {
     benchmark.addExperimentParameter("checker", "VARCHAR", checker);
     benchmark.addExperimentParameter("motion_check", "VARCHAR",
                                      bridge::toString(space.motion_check));
+    if (!skipped.empty()) {
+      benchmark.addExperimentParameter("skipped_planners", "VARCHAR", skipped);
+    }
     if (task.optimal_cost) {
       benchmark.addExperimentParameter("optimal_cost", "REAL", ompl::toString(*task.optimal_cost));
     }

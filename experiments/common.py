@@ -301,15 +301,17 @@ def replay(ctx, tasks, plan_file, substeps=64):
 
 
 def bench(ctx, tasks, planners, time_limit, out, first=None, checks=8, memory_limit=None,
-          retries=2, checker="native"):
+          retries=2, checker="native", runs=1, skipped=None):
     """`mpm bench --no-report`, one process per task (`--shard i/N`), then `mpm report
     --no-pdf` into `out`. Returns the runs of out/results.db as dicts (planner, task, time,
     solved, costs, ...) and the tasks whose process crashed on every try: one OMPL planner
-    crash (BIT* 1.5.2 sometimes dies in publishSolution) then costs one task, not the set."""
+    crash (BIT* 1.5.2 sometimes dies in publishSolution) then costs one task, not the set.
+    `skipped`, a dict, gets the planners mpm bench left out (a lattice planner on a scene the
+    lattice cannot hold) and why."""
     n = min(first or len(tasks.tasks), len(tasks.tasks))
     cmd = [ctx.mpm, "bench", "--tasks", tasks.path, "--planners", ",".join(planners),
            "--time-limit", repr(time_limit), "--checks-per-step", str(checks), "--no-report",
-           "--out", out, "--first", str(n), "--checker", checker]
+           "--out", out, "--first", str(n), "--checker", checker, "--runs", str(runs)]
     if tasks.path.endswith(".scen"):
         cmd += tasks.scene_args
     if memory_limit:
@@ -319,6 +321,10 @@ def bench(ctx, tasks, planners, time_limit, out, first=None, checks=8, memory_li
         for attempt in range(retries + 1):
             r = subprocess.run(cmd + ["--shard", "%d/%d" % (i, n)], capture_output=True, text=True)
             if r.returncode == 0:
+                for line in r.stderr.splitlines():
+                    if line.startswith("mpm bench: skipped ") and skipped is not None:
+                        planner, _, why = line[len("mpm bench: skipped "):].partition(": ")
+                        skipped[planner] = why
                 break
             if r.returncode > 0:
                 sys.exit("command failed (exit %d): %s\n%s" % (r.returncode, " ".join(

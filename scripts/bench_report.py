@@ -89,7 +89,10 @@ def plots(planners, data, outdir):
     ax.boxplot([[r["time"] for r in data[n] if r["solved"]] or [float("nan")] for n in planners])
     ax.set_xticks(range(1, len(planners) + 1))
     ax.set_xticklabels(planners, rotation=30, ha="right")
-    ax.set_yscale("log")
+    # A log axis needs a positive time: where no run solved (OMPL's horn at a short limit),
+    # the plot stays empty rather than failing the report.
+    if any(r["solved"] and r["time"] > 0 for n in planners for r in data[n]):
+        ax.set_yscale("log")
     ax.set_ylabel("time per solved run [s]")
     ax.set_title("Planning time")
     fig.tight_layout()

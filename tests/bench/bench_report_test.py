@@ -147,6 +147,21 @@ class AnytimeReport(unittest.TestCase):
         self.assertTrue(os.path.exists(os.path.join(self.tmp.name, "best_cost_vs_time.png")))
         self.assertIn("plot: " + os.path.join(self.tmp.name, "best_cost_vs_time.png"), lines)
 
+    def test_a_database_where_no_run_solved_still_reports(self):
+        path = os.path.join(self.tmp.name, "unsolved.db")
+        make_database(path)
+        con = sqlite3.connect(path)
+        con.execute("UPDATE runs SET solved = 0, lattice_cost = NULL")
+        con.commit()
+        con.close()
+        out = os.path.join(self.tmp.name, "unsolved")
+        os.makedirs(out)
+        r = subprocess.run(["/usr/bin/python3", SCRIPT, path, "--out", out], capture_output=True,
+                           text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("geometric_RRTstar", r.stdout)
+        self.assertTrue(os.path.exists(os.path.join(out, "time_distribution.png")))
+
     def test_a_database_without_progress_has_no_anytime_part(self):
         path = os.path.join(self.tmp.name, "no_progress.db")
         make_database(path)

@@ -147,6 +147,52 @@ class Bench(unittest.TestCase):
             self.assertIn(message, r.stderr, extra)
             self.assertFalse(os.path.exists(out) and os.listdir(out), extra)
 
+    def test_lattice_planners_are_skipped_where_the_lattice_cannot_hold_the_scene(self):
+        # Joint 2's range holds no lattice value at 256 units (a unit is 0.0245 rad): the
+        # lattice cannot be built, whatever its key holds, and the tasks need their radians.
+        scene = os.path.join(self.tmp.name, "narrow.xml")
+        with open(scene, "w") as f:
+            f.write('<mujoco><compiler angle="radian"/><worldbody><body name="a">'
+                    '<joint name="j1" type="hinge" axis="0 0 1" limited="false"/>'
+                    '<geom name="g1" type="capsule" fromto="0 0 0 1 0 0" size="0.05"/>'
+                    '<body name="b" pos="1 0 0"><joint name="j2" type="hinge" axis="0 0 1" '
+                    'limited="true" range="0.001 0.002"/><geom name="g2" type="capsule" '
+                    'fromto="0 0 0 1 0 0" size="0.05"/><site name="ee" pos="1 0 0"/></body>'
+                    '</body></worldbody></mujoco>')
+
+        def task_file(name, radians):
+            path = os.path.join(self.tmp.name, name)
+            exact = ',"start_radians":[0,0.0015],"goal_radians":[1,0.0015]' if radians else ""
+            with open(path, "w") as f:
+                f.write('{"format":"mpm-task-set","version":1,"scene":{"scene":"%s","joints":2,'
+                        '"units":256},"tasks":[{"id":0,"kind":"cfg","start":[0,0],'
+                        '"goal":[41,0]%s}]}' % (scene, exact))
+            return path
+        tasks = task_file("narrow.json", True)
+        out = os.path.join(self.tmp.name, "narrow")
+        r = mpm("bench", "--tasks", tasks, "--planners", "lattice-astar,rrtconnect",
+                "--time-limit", "5", "--out", out, "--no-report")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("mpm bench: skipped lattice-astar: joint 1 'j2': range [0.001, 0.002] holds "
+                      "no lattice value at 256 units per turn", r.stderr)
+        self.assertEqual(mpm("report", out, "--no-pdf").returncode, 0)
+        con = sqlite3.connect(os.path.join(out, "results.db"))
+        self.assertEqual([row[0] for row in con.execute("SELECT name FROM plannerConfigs")],
+                         ["geometric_RRTConnect"])
+        self.assertEqual(con.execute("SELECT skipped_planners FROM experiments").fetchall(),
+                         [("lattice-astar: joint 1 'j2': range [0.001, 0.002] holds no lattice "
+                           "value at 256 units per turn",)])
+        con.close()
+        # Only lattice planners: nothing to run. No radians: the lattice values cannot be read.
+        for tasks, planners, message in [
+                (tasks, "lattice-astar,lattice-wastar", "every planner is a lattice planner"),
+                (task_file("lattice_only.json", False), "rrtconnect",
+                 "lattice_only.json: tasks[0].start_radians: missing")]:
+            r = mpm("bench", "--tasks", tasks, "--planners", planners, "--time-limit", "5",
+                    "--out", os.path.join(self.tmp.name, "none"))
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(message, r.stderr)
+
 
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result

@@ -4,6 +4,7 @@ add_executable(mujoco_tests
   collision_pairs_test.cpp
   geometric_truth_test.cpp
   geometry_3d_test.cpp
+  horn_test.cpp
   planar_arm_checker_test.cpp
   planar_frames_test.cpp
   plan_replay_test.cpp

@@ -161,7 +161,7 @@ std::string describe(const Contacts& c) {
 // ---------------------------------------------------------------------------------------
 // File discovery.
 
-enum class Kind { kRobot, kMap, kScene, kOther };
+enum class Kind { kRobot, kMap, kScene, kHorn, kOther };
 
 struct SceneFile {
   fs::path path;  // absolute
@@ -174,6 +174,8 @@ Kind kindOf(const fs::path& rel) {
   if (depth == 1) return Kind::kScene;
   if (depth == 2 && *rel.begin() == "robots") return Kind::kRobot;
   if (depth == 2 && *rel.begin() == "maps") return Kind::kMap;
+  // OMPL's horn benchmark: whole scenes of their own kind (tests/mujoco/horn_test.cpp).
+  if (depth == 2 && *rel.begin() == "horn") return Kind::kHorn;
   return Kind::kOther;
 }
 
@@ -665,8 +667,12 @@ TEST(SceneFiles, ShipsTheDocumentedFiles) {
         "maps/random_balls.xml", "maps/random_boxes.xml"}) {
     EXPECT_EQ(found.count(rel), 1u) << rel;
   }
+  for (int n : {5, 10, 15, 20}) {
+    EXPECT_EQ(found.count("horn/horn" + std::to_string(n) + ".xml"), 1u) << n;
+  }
   for (const SceneFile& f : allSceneFiles()) {
-    EXPECT_NE(f.kind, Kind::kOther) << f.rel << " is outside robots/, maps/ and the top level";
+    EXPECT_NE(f.kind, Kind::kOther)
+        << f.rel << " is outside robots/, maps/, horn/ and the top level";
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -97,6 +98,55 @@ TEST(TaskSet, ErrorsNameTheFieldAndValue) {
 // Found by fuzz/task_set_fuzzer.cpp: a number JSON cannot hold escaped as nlohmann's
 // out_of_range instead of a TaskFileError, and integers past int's range were wrapped
 // (units 4294967552 read as 256).
+// OMPL's horn starts at pi / 10 a joint: 12.8 units at 256, written exactly beside the
+// nearest lattice value 13; its goal's pi - 0.001 is 127.96 units, nearest -128 the short way.
+TEST(TaskSet, ExactRadiansRoundTripBesideTheirLatticeValues) {
+  TaskSet set = sample();
+  set.tasks.pop_back();
+  set.tasks[0].task = {{0, 13}, ConfigurationGoal{{-128, 0}}};
+  set.tasks[0].start_radians = std::vector<double>{0.0, M_PI / 10};
+  set.tasks[0].goal_radians = std::vector<double>{M_PI - 0.001, 0.0};
+  const std::string text = toJson(set);
+  const TaskSet back = parseTaskSet(text, "t.json");
+  EXPECT_EQ(toJson(back), text);
+  ASSERT_TRUE(back.tasks[0].start_radians.has_value());
+  EXPECT_EQ(*back.tasks[0].start_radians, (std::vector<double>{0.0, M_PI / 10}));
+  EXPECT_EQ(*back.tasks[0].goal_radians, (std::vector<double>{M_PI - 0.001, 0.0}));
+  // Without them a task has none.
+  EXPECT_FALSE(parseTaskSet(toJson(sample()), "t.json").tasks[0].start_radians.has_value());
+}
+
+TEST(TaskSet, ExactRadiansMustLieWithinHalfAUnitOfTheLatticeValue) {
+  TaskSet set = sample();
+  set.tasks.pop_back();
+  set.tasks[0].start_radians = std::vector<double>{0.0, 0.0};
+  const std::string good = toJson(set);
+  auto with = [&](const std::string& to) {
+    std::string text = good;
+    const std::string from = "\"start_radians\":[0.0,0.0]";
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << text;
+    return errorOf(text.replace(at, from.size(), to));
+  };
+  // 0.4 units is near enough, 0.6 is not (one unit is 2 pi / 256 = 0.0245 rad).
+  EXPECT_EQ(with("\"start_radians\":[0.0,0.0098]"), "(no error)");
+  EXPECT_NE(with("\"start_radians\":[0.0,0.0147]")
+                .find("t.json: tasks[0].start_radians: joint 2 value 0.0147 rad is 0.5989"),
+            std::string::npos);
+  EXPECT_NE(with("\"start_radians\":[0.0]").find("expected 2 numbers, got [0.0]"),
+            std::string::npos);
+  EXPECT_NE(with("\"start_radians\":[0.0,\"x\"]").find("expected a finite number"),
+            std::string::npos);
+  // An xy task has no goal configuration to give exactly.
+  TaskSet xy = sample();
+  xy.tasks.erase(xy.tasks.begin());
+  std::string text = toJson(xy);
+  text.insert(text.find("\"tolerance\""), "\"goal_radians\":[0,0],");
+  EXPECT_NE(errorOf(text).find("tasks[0].goal_radians: only a cfg task has a goal configuration"),
+            std::string::npos)
+      << errorOf(text);
+}
+
 TEST(TaskSet, OutOfRangeNumbersAreErrorsNotWrapped) {
   const std::string good = toJson(sample());
   auto with = [&](const std::string& from, const std::string& to) {
@@ -187,8 +237,9 @@ TEST_F(PaperImport, BadLinesNameTheLine) {
             std::string::npos);
   EXPECT_NE(errorOfFile("2\n").find("no tasks"), std::string::npos);
   // Found by fuzz/paper_tasks_fuzzer.cpp: converting it to int was undefined behaviour.
-  EXPECT_NE(errorOfFile("2\n9323599991 2 3 2 35").find("line 2: field 1: '9323599991' is out of range"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOfFile("2\n9323599991 2 3 2 35").find("line 2: field 1: '9323599991' is out of range"),
+      std::string::npos);
 }
 
 // The paper's own files, where the shared folder is beside the checkout.

@@ -59,6 +59,33 @@ double finite(const Json& value, const std::string& name, const std::string& fie
   return value.get<double>();
 }
 
+// Exact joint values in radians, each within half a lattice unit of the task's lattice value
+// (the short way round: the file does not know which joints wrap, and for a limited joint
+// the two agree within its range).
+std::vector<double> radiansNear(const Json& value, const LatticeConfig& lattice, int units,
+                                const std::string& name, const std::string& field,
+                                const std::string& lattice_field) {
+  if (!value.is_array() || value.size() != lattice.size()) {
+    fail(name, field,
+         "expected " + std::to_string(lattice.size()) + " numbers, got " + shown(value));
+  }
+  const double delta = 2.0 * M_PI / units;
+  std::vector<double> out;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const double q = finite(value[i], name, field);
+    const double gap = std::abs(std::remainder(q - lattice[i] * delta, 2.0 * M_PI));
+    if (!(gap <= 0.5 * delta * (1.0 + 1e-9))) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "joint " << i + 1 << " value " << q << " rad is " << gap / delta << " units from "
+          << lattice_field << "'s " << lattice[i] << ", not within half a unit";
+      fail(name, field, msg.str());
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
 std::string text(const Json& value, const std::string& name, const std::string& field) {
   if (!value.is_string()) fail(name, field, "expected a string, got " + shown(value));
   return value.get<std::string>();
@@ -78,6 +105,8 @@ Json taskToJson(const TaskRecord& r) {
     t["goal_xy"] = {xy.x, xy.y};
     t["tolerance"] = xy.tolerance;
   }
+  if (r.start_radians) t["start_radians"] = *r.start_radians;
+  if (r.goal_radians) t["goal_radians"] = *r.goal_radians;
   if (r.optimal_cost) t["optimal_cost"] = *r.optimal_cost;
   if (r.astar_expansions) t["astar_expansions"] = *r.astar_expansions;
   return t;
@@ -196,6 +225,18 @@ TaskSet parseTaskSet(const std::string& content, const std::string& name) {
       r.task.goal = g;
     } else {
       fail(name, where + ".kind", "expected \"cfg\" or \"xy\", got " + shown(t["kind"]));
+    }
+    if (t.contains("start_radians")) {
+      r.start_radians = radiansNear(t["start_radians"], r.task.start, set.scene.units, name,
+                                    where + ".start_radians", "start");
+    }
+    if (t.contains("goal_radians")) {
+      const auto* cfg = std::get_if<ConfigurationGoal>(&r.task.goal);
+      if (cfg == nullptr) {
+        fail(name, where + ".goal_radians", "only a cfg task has a goal configuration");
+      }
+      r.goal_radians = radiansNear(t["goal_radians"], cfg->config, set.scene.units, name,
+                                   where + ".goal_radians", "goal");
     }
     if (t.contains("optimal_cost"))
       r.optimal_cost = finite(t["optimal_cost"], name, where + ".optimal_cost");

@@ -18,6 +18,10 @@
 //
 // Configurations are lattice values at `units` per turn. "optimal_cost" and
 // "astar_expansions" are present where known (A* at w = 1 on that scene at that resolution).
+// A task whose start or goal lies off the lattice (OMPL's horn benchmark starts at pi / n)
+// also gives it exactly, "start_radians" and "goal_radians" (cfg only), next to the nearest
+// lattice values: tools that plan from those exact states (mpm bench) use them, tools that
+// work on the lattice alone use the lattice values.
 
 #include <cstdint>
 #include <optional>
@@ -39,6 +43,9 @@ class TaskFileError : public std::runtime_error {
 struct TaskRecord {
   int id = 0;
   LatticeTask task;
+  /// The exact start and (cfg) goal in radians where they are off the lattice; each joint
+  /// within half a unit of the lattice value in `task`.
+  std::optional<std::vector<double>> start_radians, goal_radians;
   std::optional<double> optimal_cost;
   std::optional<std::uint64_t> astar_expansions;
 };

@@ -1,0 +1,199 @@
+// The horn scenes (scenes/horn/hornN.xml) and their tasks (scenes/tasks/hornN.json) against
+// OMPL 1.5.2's KinematicChain benchmark (demos/KinematicChain.h) as issue 23 states it. The
+// formulas are worked out here in closed form, independently of scripts/generate_maps.py
+// (which accumulates the walls segment by segment, as OMPL does), and the scenes are read
+// through MuJoCo: a wall box's centre, orientation and half-length give its segment.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mpm/mujoco/arm_checker_factory.h"
+#include "mpm/mujoco/collision_checker.h"
+#include "mpm/mujoco/planar_arm_checker.h"
+#include "mpm/mujoco/scene.h"
+#include "mpm/tasks/task_set.h"
+#include "mujoco_fixture.h"
+
+namespace mpm::mujoco {
+namespace {
+
+constexpr double kExact = 1e-12;
+constexpr double kLinkRadius = 0.002;
+constexpr double kWallHalfThickness = 0.002;
+
+struct Point {
+  double x, y;
+};
+
+double eps(int n) { return std::log(static_cast<double>(n)) / n; }
+
+// Vertex k (k = 0..n-1) of a wall: its start (1/n, y0) plus k segments of length `scale`
+// at headings j pi / n, j = 1..k.
+Point wallVertex(int n, int k, bool outer) {
+  const double w = 1.0 / n;
+  const double scale = w * (1.0 + (outer ? 1.0 : -1.0) * M_PI * eps(n));
+  Point p{w, outer ? -eps(n) : eps(n)};
+  for (int j = 1; j <= k; ++j) {
+    p.x += scale * std::cos(j * M_PI / n);
+    p.y += scale * std::sin(j * M_PI / n);
+  }
+  return p;
+}
+
+std::string hornFile(int n) {
+  return std::string(MPM_SCENES_DIR) + "/horn/horn" + std::to_string(n) + ".xml";
+}
+
+std::string taskFile(int n) {
+  return std::string(MPM_SCENES_DIR) + "/tasks/horn" + std::to_string(n) + ".json";
+}
+
+class HornTest : public test::MujocoTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(HornTest, WallsAreOmplsSegments) {
+  const int n = GetParam();
+  const auto scene = Scene::load(SceneSource::fromFile(hornFile(n)));
+  const mjModel& m = scene->model();
+  int walls = 0;
+  for (int g = 0; g < m.ngeom; ++g) {
+    if (m.geom_bodyid[g] == 0 && (m.geom_contype[g] || m.geom_conaffinity[g])) ++walls;
+  }
+  EXPECT_EQ(walls, 2 * (n - 1)) << "the horn's walls and nothing else in the world";
+  mjData* d = mj_makeData(&m);
+  mj_forward(&m, d);
+  for (const bool outer : {true, false}) {
+    for (int k = 1; k < n; ++k) {
+      const std::string name =
+          std::string(outer ? "outer" : "inner") + "_wall_" + std::to_string(k);
+      SCOPED_TRACE(name);
+      const int g = mj_name2id(&m, mjOBJ_GEOM, name.c_str());
+      ASSERT_GE(g, 0);
+      EXPECT_EQ(m.geom_type[g], mjGEOM_BOX);
+      EXPECT_EQ(m.geom_size[3 * g + 1], kWallHalfThickness);
+      const double* c = d->geom_xpos + 3 * g;
+      const double* r = d->geom_xmat + 9 * g;
+      // The box's x axis lies in the plane: its thickness and height axes are y and z.
+      EXPECT_NEAR(r[6], 0.0, kExact);
+      EXPECT_NEAR(r[8], 1.0, kExact);
+      const double h = m.geom_size[3 * g];
+      const Point a{c[0] - h * r[0], c[1] - h * r[3]}, b{c[0] + h * r[0], c[1] + h * r[3]};
+      const Point p = wallVertex(n, k - 1, outer), q = wallVertex(n, k, outer);
+      // A box has no direction; the inner wall's segments point backwards where
+      // 1 - pi eps < 0 (n = 5).
+      const double same = std::max(
+          {std::abs(a.x - p.x), std::abs(a.y - p.y), std::abs(b.x - q.x), std::abs(b.y - q.y)});
+      const double swapped = std::max(
+          {std::abs(b.x - p.x), std::abs(b.y - p.y), std::abs(a.x - q.x), std::abs(a.y - q.y)});
+      EXPECT_LE(std::min(same, swapped), kExact);
+    }
+  }
+  mj_deleteData(d);
+}
+
+TEST_P(HornTest, ChainHasLinksOfLengthOneOverNAndUnlimitedHinges) {
+  const int n = GetParam();
+  const auto scene = Scene::load(SceneSource::fromFile(hornFile(n)));
+  const mjModel& m = scene->model();
+  ASSERT_EQ(scene->dof(), static_cast<std::size_t>(n));
+  for (const JointRange& j : scene->jointRanges()) EXPECT_TRUE(j.wraps) << j.name;
+  // Link ends at a seeded random configuration: the sums of headings, each link 1/n long.
+  std::mt19937 rng(static_cast<unsigned>(n));
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  mjData* d = mj_makeData(&m);
+  for (int i = 0; i < n; ++i) d->qpos[i] = angle(rng);
+  mj_forward(&m, d);
+  double theta = 0.0, x = 0.0, y = 0.0;
+  for (int i = 1; i <= n; ++i) {
+    const std::string name = "link" + std::to_string(i) + "_geom";
+    const int g = mj_name2id(&m, mjOBJ_GEOM, name.c_str());
+    ASSERT_GE(g, 0) << name;
+    EXPECT_EQ(m.geom_type[g], mjGEOM_CAPSULE);
+    EXPECT_EQ(m.geom_size[3 * g], kLinkRadius);
+    EXPECT_NEAR(m.geom_size[3 * g + 1], 0.5 / n, kExact) << name;
+    theta += d->qpos[i - 1];
+    const double cx = x + 0.5 * std::cos(theta) / n, cy = y + 0.5 * std::sin(theta) / n;
+    EXPECT_NEAR(d->geom_xpos[3 * g], cx, kExact) << name;
+    EXPECT_NEAR(d->geom_xpos[3 * g + 1], cy, kExact) << name;
+    x += std::cos(theta) / n;
+    y += std::sin(theta) / n;
+  }
+  const std::array<double, 3> ee = CollisionChecker(scene).endEffector(d->qpos);
+  EXPECT_NEAR(ee[0], x, kExact);
+  EXPECT_NEAR(ee[1], y, kExact);
+  mj_deleteData(d);
+}
+
+TEST_P(HornTest, TaskIsOmplsStartAndGoalBesideTheirNearestLatticeValues) {
+  const int n = GetParam();
+  const TaskSet set = loadTaskSet(taskFile(n));
+  ASSERT_EQ(set.scene.joints, static_cast<std::size_t>(n));
+  ASSERT_EQ(set.tasks.size(), 1u);
+  const TaskRecord& t = set.tasks[0];
+  ASSERT_TRUE(t.start_radians && t.goal_radians);
+  const double delta = 2.0 * M_PI / set.scene.units;
+  const auto& goal = std::get<ConfigurationGoal>(t.task.goal).config;
+  for (int i = 0; i < n; ++i) {
+    const double start_q = i == 0 ? 0.0 : M_PI / n;
+    const double goal_q = i == 0 ? M_PI - 0.001 : 0.0;
+    EXPECT_NEAR((*t.start_radians)[i], start_q, kExact) << i;
+    EXPECT_NEAR((*t.goal_radians)[i], goal_q, kExact) << i;
+    // The nearest lattice values, the short way round, in [-units/2, units/2).
+    EXPECT_LT(std::abs(std::remainder(t.task.start[i] * delta - start_q, 2 * M_PI)), delta / 2);
+    EXPECT_LT(std::abs(std::remainder(goal[i] * delta - goal_q, 2 * M_PI)), delta / 2);
+    EXPECT_GE(goal[i], -set.scene.units / 2);
+    EXPECT_LT(goal[i], set.scene.units / 2);
+  }
+}
+
+TEST_P(HornTest, StartAndGoalAreFree) {
+  const int n = GetParam();
+  const auto scene = Scene::load(SceneSource::fromFile(hornFile(n)));
+  const TaskRecord t = loadTaskSet(taskFile(n)).tasks[0];
+  CollisionChecker mujoco(scene);
+  EXPECT_FALSE(mujoco.isColliding(t.start_radians->data()));
+  EXPECT_FALSE(mujoco.isColliding(t.goal_radians->data()));
+  // Folded back onto itself the chain collides: the checker sees the links.
+  std::vector<double> folded(n, 0.0);
+  folded[1] = M_PI - 0.05;
+  folded[2] = M_PI - 0.05;
+  EXPECT_TRUE(mujoco.isColliding(folded.data()));
+}
+
+// The native planar checker takes the horn (capsules in one plane, boxes turned about z);
+// where it does, it must answer as MuJoCo does, on configurations near the start (mostly
+// free, some touching the walls) and uniform ones (mostly self-colliding).
+TEST_P(HornTest, NativeCheckerAgreesWithMujoco) {
+  const int n = GetParam();
+  const auto scene = Scene::load(SceneSource::fromFile(hornFile(n)));
+  const CheckerChoice choice = chooseChecker(*scene);
+  ASSERT_EQ(choice.used, CheckerKind::kNative) << choice.describe();
+  const TaskRecord t = loadTaskSet(taskFile(n)).tasks[0];
+  CollisionChecker mujoco(scene);
+  PlanarArmChecker native(scene);
+  std::mt19937 rng(static_cast<unsigned>(100 + n));
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), nudge(-0.15, 0.15);
+  int free = 0, colliding = 0;
+  std::vector<double> q(n);
+  for (int k = 0; k < 400; ++k) {
+    for (int i = 0; i < n; ++i) q[i] = k % 2 ? angle(rng) : (*t.start_radians)[i] + nudge(rng);
+    const bool expected = mujoco.isColliding(q.data());
+    EXPECT_EQ(native.isColliding(q.data()), expected) << "configuration " << k;
+    ++(expected ? colliding : free);
+  }
+  EXPECT_GT(free, 20);
+  EXPECT_GT(colliding, 20);
+}
+
+std::string linksName(const ::testing::TestParamInfo<int>& param) {
+  return "links" + std::to_string(param.param);
+}
+
+INSTANTIATE_TEST_SUITE_P(Horn, HornTest, ::testing::Values(5, 10, 15, 20), linksName);
+
+}  // namespace
+}  // namespace mpm::mujoco
