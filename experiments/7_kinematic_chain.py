@@ -18,10 +18,12 @@ import common as c
 
 NAME = "7_kinematic_chain"
 # The demo's five, then RRTConnect; PRM before BIT*, which leaves its objective in the
-# task's problem definition (docs/BENCHMARK.md). BIT* runs in processes of its own (OMPL
+# task's problem definition (docs/BENCHMARK.md). ARA* starts at WA*'s weight 5 (from its
+# default 3 it finds nothing on the 5-link horn within 10 s) and runs on to a proven optimum
+# or the limit. BIT* runs in processes of its own (OMPL
 # 1.5.2's BIT* sometimes segfaults in publishSolution).
-PLANNERS = ("lattice-wastar:weight=5,lattice-arastar:initial_weight=5,stride,est,kpiece,rrt,prm,rrtconnect,"
-            "bitstar")
+PLANNERS = ("lattice-wastar:weight=5,lattice-arastar:initial_weight=5,stride,est,kpiece,rrt,prm,"
+            "rrtconnect,bitstar")
 FRAGILE = {"bitstar"}
 SIZES = "5,10,15,20"
 UNITS = 256
