@@ -51,11 +51,7 @@ def main():
         planners = ["lattice-astar", "rrtconnect", "prm", "rrtstar"]
         sets = [("arm2_cfg_hard", 2, 2.0), ("arm2_xy_hard", 1, 2.0)]
     ctx = c.start(name, args)
-    bench_dir = args.bench_dir or os.path.join(ctx.build, "experiments", name + (
-        "_quick" if args.quick else ""), "bench")
-    ctx.note("Planners: `%s`, OMPL's default parameters and path simplification, 1 run each, "
-             "OMPL seed 1; OMPL logs and results.db in `%s` (not committed)" % (
-                 ",".join(planners), os.path.relpath(bench_dir, c.REPO)))
+    bench_dir = c.bench_folder(ctx, args.bench_dir, planners)
     ctx.note("Checker: `%s` for every planner (`mpm bench --checker %s`)" % (
         args.checker, args.checker))
     ctx.note("Sets: " + "; ".join("%d tasks of `%s`, %g s a run" % (n, s, t) for s, n, t in sets))

@@ -60,11 +60,7 @@ def main():
         planners = ["lattice-wastar:weight=5", "kpiece", "rrtconnect"]
         sizes, runs, limit = [5, 10], 1, 1.0
     ctx = c.start(NAME, args)
-    bench_dir = args.bench_dir or os.path.join(ctx.build, "experiments", NAME + (
-        "_quick" if args.quick else ""), "bench")
-    ctx.note("Planners: `%s`, OMPL's default parameters and path simplification, OMPL seed 1; "
-             "OMPL logs and results.db in `%s` (not committed)" % (
-                 ",".join(planners), os.path.relpath(bench_dir, c.REPO)))
+    bench_dir = c.bench_folder(ctx, args.bench_dir, planners, "%d run(s) each" % runs)
     ctx.note("Request: %d run(s) a planner and n, %g s, %d MB (OMPL's demo: 20 runs, 60 s, "
              "1024 MB); checker `%s` for every planner, 8 checks per step, %d units" % (
                  runs, limit, args.memory_limit, args.checker, UNITS))

@@ -336,6 +336,17 @@ def bench(ctx, tasks, planners, time_limit, out, first=None, checks=8, memory_li
     return bench_runs(os.path.join(out, "results.db")), crashed
 
 
+def bench_folder(ctx, given, planners, runs="1 run each"):
+    """Where `mpm bench` writes its OMPL logs and results.db (not committed): `given`, else
+    BUILD/experiments/NAME[_quick]/bench; says so, and which planners run, in the README."""
+    folder = given or os.path.join(ctx.build, "experiments", ctx.name + (
+        "_quick" if ctx.args.quick else ""), "bench")
+    ctx.note("Planners: `%s`, OMPL's default parameters and path simplification, %s, "
+             "OMPL seed 1; OMPL logs and results.db in `%s` (not committed)" % (
+                 ",".join(planners), runs, os.path.relpath(folder, REPO)))
+    return folder
+
+
 def bench_runs(db):
     con = sqlite3.connect(db)
     cols = {row[1] for row in con.execute("PRAGMA table_info(runs)")}

@@ -244,6 +244,35 @@ def map_xml(name, obstacles, description):
     return "".join(lines)
 
 
+def chain_bodies(n, length, link_type, radius, site_size, limited):
+    """The body tree link1 > ... > linkN of a planar chain (scenes/README.md): hinges about
+    z, link k's geom from its joint to the next, site ee at the tip; limited(k) says whether
+    joint k is limited to [-180, 180] degrees (else it wraps)."""
+    lines, indent = [], "    "
+    for k in range(1, n + 1):
+        pos = "0 0 %s" % fmt(ARM_PLANE_Z) if k == 1 else "%s 0 0" % fmt(length)
+        lines.append('%s<body name="link%d" pos="%s">\n' % (indent, k, pos))
+        inner = indent + "  "
+        # Damping only calms the arm when it is dragged in the viewer; kinematics and
+        # collision checks never read it.
+        if limited(k):
+            lines.append('%s<joint name="joint%d" type="hinge" axis="0 0 1" limited="true" '
+                         'range="-180 180" damping="1"/>\n' % (inner, k))
+        else:
+            lines.append('%s<joint name="joint%d" type="hinge" axis="0 0 1" limited="false" '
+                         'damping="1"/>\n' % (inner, k))
+        lines.append('%s<geom name="link%d_geom" type="%s" fromto="0 0 0 %s 0 0" size="%s" '
+                     'rgba="%s"/>\n' % (inner, k, link_type, fmt(length), fmt(radius), ARM_RGBA))
+        if k == n:
+            lines.append('%s<site name="ee" pos="%s 0 0" size="%s" rgba="%s"/>\n'
+                         % (inner, fmt(length), fmt(site_size), EE_RGBA))
+        indent = inner
+    for k in range(n, 0, -1):
+        indent = indent[:-2]
+        lines.append("%s</body>\n" % indent)
+    return lines
+
+
 def robot_xml(n, link_type, length=None, suffix=""):
     length = TOTAL_REACH / n if length is None else length
     model = ("arm%d" % n if link_type == "capsule" else "arm%d_cylinder" % n) + suffix
@@ -265,29 +294,7 @@ def robot_xml(n, link_type, length=None, suffix=""):
         '    <geom name="base_marker" type="cylinder" size="0.08 0.27" pos="0 0 -0.23" '
         'rgba="%s" contype="0" conaffinity="0"/>\n' % BASE_RGBA,
     ]
-    indent = "    "
-    for k in range(1, n + 1):
-        pos = "0 0 %s" % fmt(ARM_PLANE_Z) if k == 1 else "%s 0 0" % fmt(length)
-        lines.append('%s<body name="link%d" pos="%s">\n' % (indent, k, pos))
-        inner = indent + "  "
-        # Damping only calms the arm when it is dragged in the viewer; kinematics and
-        # collision checks never read it.
-        if k == 1:
-            lines.append('%s<joint name="joint1" type="hinge" axis="0 0 1" limited="false" '
-                         'damping="1"/>\n' % inner)
-        else:
-            lines.append('%s<joint name="joint%d" type="hinge" axis="0 0 1" limited="true" '
-                         'range="-180 180" damping="1"/>\n' % (inner, k))
-        lines.append('%s<geom name="link%d_geom" type="%s" fromto="0 0 0 %s 0 0" size="%s" '
-                     'rgba="%s"/>\n' % (inner, k, link_type, fmt(length), fmt(LINK_RADIUS),
-                                        ARM_RGBA))
-        if k == n:
-            lines.append('%s<site name="ee" pos="%s 0 0" size="0.03" rgba="%s"/>\n'
-                         % (inner, fmt(length), EE_RGBA))
-        indent = inner
-    for k in range(n, 0, -1):
-        indent = indent[:-2]
-        lines.append("%s</body>\n" % indent)
+    lines += chain_bodies(n, length, link_type, LINK_RADIUS, 0.03, lambda k: k > 1)
     lines += ["  </worldbody>\n", "</mujoco>\n"]
     return "".join(lines)
 
@@ -392,22 +399,7 @@ def horn_xml(n):
                      % (side, k, fmt(half), fmt(HORN_WALL_THICKNESS / 2), fmt(BOX_HALF_HEIGHT),
                         vec(((x0 + x1) / 2, (y0 + y1) / 2, 0)), fmt(k * math.pi / n),
                         OBSTACLE_RGBA))
-    indent = "    "
-    for k in range(1, n + 1):
-        pos = "0 0 %s" % fmt(ARM_PLANE_Z) if k == 1 else "%s 0 0" % fmt(length)
-        lines.append('%s<body name="link%d" pos="%s">\n' % (indent, k, pos))
-        inner = indent + "  "
-        lines.append('%s<joint name="joint%d" type="hinge" axis="0 0 1" limited="false" '
-                     'damping="1"/>\n' % (inner, k))
-        lines.append('%s<geom name="link%d_geom" type="capsule" fromto="0 0 0 %s 0 0" size="%s" '
-                     'rgba="%s"/>\n' % (inner, k, fmt(length), fmt(HORN_LINK_RADIUS), ARM_RGBA))
-        if k == n:
-            lines.append('%s<site name="ee" pos="%s 0 0" size="0.005" rgba="%s"/>\n'
-                         % (inner, fmt(length), EE_RGBA))
-        indent = inner
-    for k in range(n, 0, -1):
-        indent = indent[:-2]
-        lines.append("%s</body>\n" % indent)
+    lines += chain_bodies(n, length, "capsule", HORN_LINK_RADIUS, 0.005, lambda k: False)
     lines += ["  </worldbody>\n", "</mujoco>\n"]
     return "".join(lines)
 

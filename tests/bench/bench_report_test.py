@@ -67,6 +67,15 @@ def make_database(path):
     con.close()
 
 
+def altered_database(path, sql):
+    """The hand-made database with one statement applied."""
+    make_database(path)
+    con = sqlite3.connect(path)
+    con.execute(sql)
+    con.commit()
+    con.close()
+
+
 class AnytimeReport(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -149,11 +158,7 @@ class AnytimeReport(unittest.TestCase):
 
     def test_a_database_where_no_run_solved_still_reports(self):
         path = os.path.join(self.tmp.name, "unsolved.db")
-        make_database(path)
-        con = sqlite3.connect(path)
-        con.execute("UPDATE runs SET solved = 0, lattice_cost = NULL")
-        con.commit()
-        con.close()
+        altered_database(path, "UPDATE runs SET solved = 0, lattice_cost = NULL")
         out = os.path.join(self.tmp.name, "unsolved")
         os.makedirs(out)
         r = subprocess.run(["/usr/bin/python3", SCRIPT, path, "--out", out], capture_output=True,
@@ -164,11 +169,7 @@ class AnytimeReport(unittest.TestCase):
 
     def test_a_database_without_progress_has_no_anytime_part(self):
         path = os.path.join(self.tmp.name, "no_progress.db")
-        make_database(path)
-        con = sqlite3.connect(path)
-        con.execute("DROP TABLE progress")
-        con.commit()
-        con.close()
+        altered_database(path, "DROP TABLE progress")
         self.assertEqual(report.load_anytime(path), [])
         r = subprocess.run(["/usr/bin/python3", SCRIPT, path, "--no-plots"], capture_output=True,
                            text=True)
