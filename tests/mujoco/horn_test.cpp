@@ -153,10 +153,28 @@ TEST_P(HornTest, TaskIsOmplsStartAndGoalBesideTheirNearestLatticeValues) {
 TEST_P(HornTest, StartAndGoalAreFree) {
   const int n = GetParam();
   const auto scene = Scene::load(SceneSource::fromFile(hornFile(n)));
-  const TaskRecord t = loadTaskSet(taskFile(n)).tasks[0];
+  const TaskSet set = loadTaskSet(taskFile(n));
+  const TaskRecord& t = set.tasks.at(0);
   CollisionChecker mujoco(scene);
   EXPECT_FALSE(mujoco.isColliding(t.start_radians->data()));
   EXPECT_FALSE(mujoco.isColliding(t.goal_radians->data()));
+  // The lattice planners' ends: the nearest lattice configurations, and the straight joins
+  // from the exact start and to the exact goal (sampled 64 times, finer than the motion
+  // validator's 8 checks a lattice step), so a lattice that holds n joints can start.
+  const double delta = 2.0 * M_PI / set.scene.units;
+  const auto& goal = std::get<ConfigurationGoal>(t.task.goal).config;
+  std::vector<double> q(n);
+  for (int k = 0; k <= 64; ++k) {
+    for (int i = 0; i < n; ++i) {
+      q[i] = (*t.start_radians)[i] + (t.task.start[i] * delta - (*t.start_radians)[i]) * k / 64;
+    }
+    EXPECT_FALSE(mujoco.isColliding(q.data())) << "start join, sample " << k;
+    for (int i = 0; i < n; ++i) {
+      const double gap = std::remainder((*t.goal_radians)[i] - goal[i] * delta, 2.0 * M_PI);
+      q[i] = goal[i] * delta + gap * k / 64;
+    }
+    EXPECT_FALSE(mujoco.isColliding(q.data())) << "goal join, sample " << k;
+  }
   // Folded back onto itself the chain collides: the checker sees the links.
   std::vector<double> folded(n, 0.0);
   folded[1] = M_PI - 0.05;
