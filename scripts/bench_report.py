@@ -151,7 +151,8 @@ def plots(planners, data, outdir):
 
 # ---- anytime: best cost over time, from the progress table ----
 
-REACH_FACTORS = (1.05, 1.0)
+# Times to the first solution (any cost: inf x the reference), then to 1.05x and 1.0x it.
+REACH_FACTORS = (math.inf, 1.05, 1.0)
 # Relative slack when comparing a cost with a multiple of the reference: the sampling
 # planners' costs come back from radians, so an optimum-cost path may sit an ulp above it.
 REACH_TOLERANCE = 1e-9
@@ -163,7 +164,7 @@ def load_anytime(db):
 
     A run's steps are its progress samples with a best cost (OMPL logs "inf", no solution
     yet, as NULL), then, for a solved run, its final cost (runs.lattice_cost) at its final
-    time: a lattice planner that ends in milliseconds, before the first 0.05 s sample, has
+    time: a lattice planner that ends in milliseconds, before the first progress sample, has
     only that. Costs are in lattice units: the lattice planners (the runs with
     "expansions") log theirs so; the others log the path-length objective's radians.
     The reference is the experiment's optimal_cost, else the least cost any run reached on
@@ -276,7 +277,8 @@ def anytime_table(groups, out):
             file=out)
         head = "%-34s %6s" % ("planner", "runs")
         for f in REACH_FACTORS:
-            head += " %11s %11s %8s" % ("%.2fx med s" % f, "(reached)", "reached")
+            label = "first med s" if math.isinf(f) else "%.2fx med s" % f
+            head += " %11s %11s %8s" % (label, "(reached)", "reached")
         print(head, file=out)
         print("-" * len(head), file=out)
         for name in g["planners"]:
