@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Write every MJCF file under scenes/ (robots, maps, combined scenes) from one source.
+"""Write the planar MJCF files under scenes/ (robots, maps, combined scenes) from one source.
 
     python3 scripts/generate_maps.py            # (re)write scenes/
     python3 scripts/generate_maps.py --check    # exit 1 if any shipped file differs
@@ -7,7 +7,8 @@
     python3 scripts/generate_maps.py --elementary-share  # how the invented maps were tuned
 
 Standard library only, no clock, no environment: two runs give byte-identical files, and
-the files committed under scenes/ are exactly this script's output (README.md excepted).
+the planar files committed under scenes/ are exactly this script's output (the spatial
+arms and 3D maps are generate_spatial_scenes.py's, which shares this script's helpers).
 Edit this script and re-run it rather than editing the XML by hand, so the robots, the
 maps and the tests' assumptions keep sharing one set of numbers.
 
@@ -569,9 +570,15 @@ def main():
                 sys.stdout.flush()
         return 0
 
+    return write_files(all_files(), args.out, args.check)
+
+
+def write_files(files, out, check):
+    """Writes {relative path: text} under out, or with check only reports stale files
+    (exit status 1 if there are any)."""
     stale = []
-    for rel, text in all_files().items():
-        path = os.path.join(args.out, rel)
+    for rel, text in files.items():
+        path = os.path.join(out, rel)
         data = text.encode("utf-8")
         try:
             with open(path, "rb") as f:
@@ -581,18 +588,17 @@ def main():
         if current == data:
             continue
         stale.append(rel)
-        if not args.check:
+        if not check:
             os.makedirs(os.path.dirname(path), exist_ok=True)
             with open(path, "wb") as f:  # binary: "\n" line ends on every platform
                 f.write(data)
-    if args.check:
+    if check:
         for rel in stale:
             print("out of date: %s" % rel, file=sys.stderr)
         return 1 if stale else 0
     for rel in stale:
         print("wrote %s" % rel)
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -7,13 +7,17 @@ find_package(GIF REQUIRED)
 find_package(OpenGL COMPONENTS EGL)
 
 add_library(mpm_render STATIC
+  src/bitmap_font.cpp
+  src/camera.cpp
   src/cspace.cpp
+  src/cspace_figure.cpp
   src/drawing.cpp
   src/egl_context.cpp
   src/elementary_solution.cpp
   src/gif_codec.cpp
   src/image.cpp
   src/mujoco_renderer.cpp
+  src/picture_geoms.cpp
   src/planar_drawer.cpp
   src/planar_geometry.cpp
   src/png_codec.cpp
