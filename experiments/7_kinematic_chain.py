@@ -76,13 +76,18 @@ def main():
         tasks = c.task_set("horn%d" % n)
         groups = [[x for x in planners if x.split(":")[0] not in FRAGILE]]
         groups += [[x] for x in planners if x.split(":")[0] in FRAGILE]
-        rows, skipped = [], {}
+        rows, skipped, refused = [], {}, []
         for k, group in enumerate(g for g in groups if g):
             out = os.path.join(bench_dir, "horn%d" % n, str(k))
             if os.path.isdir(out):
                 shutil.rmtree(out)  # old logs would be merged into the database
             got, crashed = c.bench(ctx, tasks, group, limit, out, checker=args.checker,
-                                   memory_limit=args.memory_limit, runs=runs, skipped=skipped)
+                                   memory_limit=args.memory_limit, runs=runs, skipped=skipped,
+                                   refused=refused)
+            if refused:  # the scene itself: no planner runs on it
+                for planner in planners:
+                    skipped[planner] = refused[0]
+                break
             rows += got
             name = got[0]["planner"] if got and len(group) == 1 else ",".join(group)
             rows += [{"planner": name, "task": t, "time_s": None, "solved": False,

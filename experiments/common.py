@@ -301,13 +301,15 @@ def replay(ctx, tasks, plan_file, substeps=64):
 
 
 def bench(ctx, tasks, planners, time_limit, out, first=None, checks=8, memory_limit=None,
-          retries=2, checker="native", runs=1, skipped=None):
+          retries=2, checker="native", runs=1, skipped=None, refused=None):
     """`mpm bench --no-report`, one process per task (`--shard i/N`), then `mpm report
     --no-pdf` into `out`. Returns the runs of out/results.db as dicts (planner, task, time,
     solved, costs, ...) and the tasks whose process crashed on every try: one OMPL planner
     crash (BIT* 1.5.2 sometimes dies in publishSolution) then costs one task, not the set.
     `skipped`, a dict, gets the planners mpm bench left out (a lattice planner on a scene the
-    lattice cannot hold) and why."""
+    lattice cannot hold) and why. With `refused`, a list, a task set whose scene mpm refuses
+    (exit code 1, e.g. more hinges than it plans for) appends mpm's message there and
+    returns no runs, instead of ending the script."""
     n = min(first or len(tasks.tasks), len(tasks.tasks))
     cmd = [ctx.mpm, "bench", "--tasks", tasks.path, "--planners", ",".join(planners),
            "--time-limit", repr(time_limit), "--checks-per-step", str(checks), "--no-report",
@@ -326,6 +328,10 @@ def bench(ctx, tasks, planners, time_limit, out, first=None, checks=8, memory_li
                         planner, _, why = line[len("mpm bench: skipped "):].partition(": ")
                         skipped[planner] = why
                 break
+            if r.returncode == 1 and refused is not None:
+                refused.append(r.stderr.strip().splitlines()[-1] if r.stderr.strip() else
+                               "mpm bench exit 1")
+                return [], []
             if r.returncode > 0:
                 sys.exit("command failed (exit %d): %s\n%s" % (r.returncode, " ".join(
                     shlex.quote(x) for x in cmd), r.stderr.strip()))

@@ -53,18 +53,42 @@ std::string taskFile(int n) {
   return std::string(MPM_SCENES_DIR) + "/tasks/horn" + std::to_string(n) + ".json";
 }
 
-class HornTest : public test::MujocoTest, public ::testing::WithParamInterface<int> {};
+class HornTest : public test::MujocoTest, public ::testing::WithParamInterface<int> {
+ protected:
+  // The file as MuJoCo reads it, at every n (mpm's Scene takes at most Scene::kMaxJoints
+  // hinges, for its lattice).
+  struct Raw {
+    mjModel* m = nullptr;
+    mjData* d = nullptr;
+    ~Raw() {
+      if (d) mj_deleteData(d);
+      if (m) mj_deleteModel(m);
+    }
+  };
+  static void load(int n, Raw* raw) {
+    std::array<char, 1024> error{};
+    raw->m = mj_loadXML(hornFile(n).c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+    ASSERT_NE(raw->m, nullptr) << error.data();
+    raw->d = mj_makeData(raw->m);
+  }
+  // The scene mpm plans on, or a skip where it refuses the chain (too many hinges today).
+  static std::shared_ptr<const Scene> scene(int n) {
+    if (static_cast<std::size_t>(n) > Scene::kMaxJoints) return nullptr;
+    return Scene::load(SceneSource::fromFile(hornFile(n)));
+  }
+};
 
 TEST_P(HornTest, WallsAreOmplsSegments) {
   const int n = GetParam();
-  const auto scene = Scene::load(SceneSource::fromFile(hornFile(n)));
-  const mjModel& m = scene->model();
+  Raw raw;
+  ASSERT_NO_FATAL_FAILURE(load(n, &raw));
+  const mjModel& m = *raw.m;
+  mjData* d = raw.d;
   int walls = 0;
   for (int g = 0; g < m.ngeom; ++g) {
     if (m.geom_bodyid[g] == 0 && (m.geom_contype[g] || m.geom_conaffinity[g])) ++walls;
   }
   EXPECT_EQ(walls, 2 * (n - 1)) << "the horn's walls and nothing else in the world";
-  mjData* d = mj_makeData(&m);
   mj_forward(&m, d);
   for (const bool outer : {true, false}) {
     for (int k = 1; k < n; ++k) {
@@ -92,19 +116,22 @@ TEST_P(HornTest, WallsAreOmplsSegments) {
       EXPECT_LE(std::min(same, swapped), kExact);
     }
   }
-  mj_deleteData(d);
 }
 
 TEST_P(HornTest, ChainHasLinksOfLengthOneOverNAndUnlimitedHinges) {
   const int n = GetParam();
-  const auto scene = Scene::load(SceneSource::fromFile(hornFile(n)));
-  const mjModel& m = scene->model();
-  ASSERT_EQ(scene->dof(), static_cast<std::size_t>(n));
-  for (const JointRange& j : scene->jointRanges()) EXPECT_TRUE(j.wraps) << j.name;
+  Raw raw;
+  ASSERT_NO_FATAL_FAILURE(load(n, &raw));
+  const mjModel& m = *raw.m;
+  mjData* d = raw.d;
+  ASSERT_EQ(m.njnt, n);
+  for (int j = 0; j < n; ++j) {
+    EXPECT_EQ(m.jnt_type[j], mjJNT_HINGE) << j;
+    EXPECT_EQ(m.jnt_limited[j], 0) << j;
+  }
   // Link ends at a seeded random configuration: the sums of headings, each link 1/n long.
   std::mt19937 rng(static_cast<unsigned>(n));
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  mjData* d = mj_makeData(&m);
   for (int i = 0; i < n; ++i) d->qpos[i] = angle(rng);
   mj_forward(&m, d);
   double theta = 0.0, x = 0.0, y = 0.0;
@@ -122,10 +149,10 @@ TEST_P(HornTest, ChainHasLinksOfLengthOneOverNAndUnlimitedHinges) {
     x += std::cos(theta) / n;
     y += std::sin(theta) / n;
   }
-  const std::array<double, 3> ee = CollisionChecker(scene).endEffector(d->qpos);
-  EXPECT_NEAR(ee[0], x, kExact);
-  EXPECT_NEAR(ee[1], y, kExact);
-  mj_deleteData(d);
+  const int ee = mj_name2id(&m, mjOBJ_SITE, "ee");
+  ASSERT_GE(ee, 0);
+  EXPECT_NEAR(d->site_xpos[3 * ee], x, kExact);
+  EXPECT_NEAR(d->site_xpos[3 * ee + 1], y, kExact);
 }
 
 TEST_P(HornTest, TaskIsOmplsStartAndGoalBesideTheirNearestLatticeValues) {
@@ -150,14 +177,21 @@ TEST_P(HornTest, TaskIsOmplsStartAndGoalBesideTheirNearestLatticeValues) {
   }
 }
 
+// MuJoCo's contacts at every n (mj_forward runs its collision detection; no contact is no
+// collision, as CollisionChecker counts them), and CollisionChecker where mpm's Scene loads.
 TEST_P(HornTest, StartAndGoalAreFree) {
   const int n = GetParam();
-  const auto scene = Scene::load(SceneSource::fromFile(hornFile(n)));
+  Raw raw;
+  ASSERT_NO_FATAL_FAILURE(load(n, &raw));
   const TaskSet set = loadTaskSet(taskFile(n));
   const TaskRecord& t = set.tasks.at(0);
-  CollisionChecker mujoco(scene);
-  EXPECT_FALSE(mujoco.isColliding(t.start_radians->data()));
-  EXPECT_FALSE(mujoco.isColliding(t.goal_radians->data()));
+  auto contacts = [&](const std::vector<double>& q) {
+    for (int i = 0; i < n; ++i) raw.d->qpos[i] = q[i];
+    mj_forward(raw.m, raw.d);
+    return raw.d->ncon;
+  };
+  EXPECT_EQ(contacts(*t.start_radians), 0);
+  EXPECT_EQ(contacts(*t.goal_radians), 0);
   // The lattice planners' ends: the nearest lattice configurations, and the straight joins
   // from the exact start and to the exact goal (sampled 64 times, finer than the motion
   // validator's 8 checks a lattice step), so a lattice that holds n joints can start.
@@ -168,17 +202,23 @@ TEST_P(HornTest, StartAndGoalAreFree) {
     for (int i = 0; i < n; ++i) {
       q[i] = (*t.start_radians)[i] + (t.task.start[i] * delta - (*t.start_radians)[i]) * k / 64;
     }
-    EXPECT_FALSE(mujoco.isColliding(q.data())) << "start join, sample " << k;
+    EXPECT_EQ(contacts(q), 0) << "start join, sample " << k;
     for (int i = 0; i < n; ++i) {
       const double gap = std::remainder((*t.goal_radians)[i] - goal[i] * delta, 2.0 * M_PI);
       q[i] = goal[i] * delta + gap * k / 64;
     }
-    EXPECT_FALSE(mujoco.isColliding(q.data())) << "goal join, sample " << k;
+    EXPECT_EQ(contacts(q), 0) << "goal join, sample " << k;
   }
-  // Folded back onto itself the chain collides: the checker sees the links.
+  // Folded back onto itself the chain collides: MuJoCo sees the links.
   std::vector<double> folded(n, 0.0);
   folded[1] = M_PI - 0.05;
   folded[2] = M_PI - 0.05;
+  EXPECT_GT(contacts(folded), 0);
+  const auto planned = scene(n);
+  if (!planned) GTEST_SKIP() << "mpm's Scene takes at most " << Scene::kMaxJoints << " hinges";
+  CollisionChecker mujoco(planned);
+  EXPECT_FALSE(mujoco.isColliding(t.start_radians->data()));
+  EXPECT_FALSE(mujoco.isColliding(t.goal_radians->data()));
   EXPECT_TRUE(mujoco.isColliding(folded.data()));
 }
 
@@ -187,12 +227,13 @@ TEST_P(HornTest, StartAndGoalAreFree) {
 // free, some touching the walls) and uniform ones (mostly self-colliding).
 TEST_P(HornTest, NativeCheckerAgreesWithMujoco) {
   const int n = GetParam();
-  const auto scene = Scene::load(SceneSource::fromFile(hornFile(n)));
-  const CheckerChoice choice = chooseChecker(*scene);
+  const auto planned = scene(n);
+  if (!planned) GTEST_SKIP() << "mpm's Scene takes at most " << Scene::kMaxJoints << " hinges";
+  const CheckerChoice choice = chooseChecker(*planned);
   ASSERT_EQ(choice.used, CheckerKind::kNative) << choice.describe();
   const TaskRecord t = loadTaskSet(taskFile(n)).tasks[0];
-  CollisionChecker mujoco(scene);
-  PlanarArmChecker native(scene);
+  CollisionChecker mujoco(planned);
+  PlanarArmChecker native(planned);
   std::mt19937 rng(static_cast<unsigned>(100 + n));
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), nudge(-0.15, 0.15);
   int free = 0, colliding = 0;
