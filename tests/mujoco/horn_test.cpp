@@ -57,33 +57,32 @@ class HornTest : public test::MujocoTest, public ::testing::WithParamInterface<i
  protected:
   // The file as MuJoCo reads it, at every n (mpm's Scene takes at most Scene::kMaxJoints
   // hinges, for its lattice).
-  struct Raw {
-    mjModel* m = nullptr;
-    mjData* d = nullptr;
-    ~Raw() {
-      if (d) mj_deleteData(d);
-      if (m) mj_deleteModel(m);
-    }
-  };
-  static void load(int n, Raw* raw) {
+  void SetUp() override {
+    test::MujocoTest::SetUp();
     std::array<char, 1024> error{};
-    raw->m = mj_loadXML(hornFile(n).c_str(), nullptr, error.data(), static_cast<int>(error.size()));
-    ASSERT_NE(raw->m, nullptr) << error.data();
-    raw->d = mj_makeData(raw->m);
+    m_ = mj_loadXML(hornFile(GetParam()).c_str(), nullptr, error.data(),
+                    static_cast<int>(error.size()));
+    ASSERT_NE(m_, nullptr) << error.data();
+    d_ = mj_makeData(m_);
   }
-  // The scene mpm plans on, or a skip where it refuses the chain (too many hinges today).
+  void TearDown() override {
+    if (d_) mj_deleteData(d_);
+    if (m_) mj_deleteModel(m_);
+    test::MujocoTest::TearDown();
+  }
+  // The scene mpm plans on, or null where it refuses the chain (too many hinges today).
   static std::shared_ptr<const Scene> scene(int n) {
     if (static_cast<std::size_t>(n) > Scene::kMaxJoints) return nullptr;
     return Scene::load(SceneSource::fromFile(hornFile(n)));
   }
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
 };
 
 TEST_P(HornTest, WallsAreOmplsSegments) {
   const int n = GetParam();
-  Raw raw;
-  ASSERT_NO_FATAL_FAILURE(load(n, &raw));
-  const mjModel& m = *raw.m;
-  mjData* d = raw.d;
+  const mjModel& m = *m_;
+  mjData* d = d_;
   int walls = 0;
   for (int g = 0; g < m.ngeom; ++g) {
     if (m.geom_bodyid[g] == 0 && (m.geom_contype[g] || m.geom_conaffinity[g])) ++walls;
@@ -120,10 +119,8 @@ TEST_P(HornTest, WallsAreOmplsSegments) {
 
 TEST_P(HornTest, ChainHasLinksOfLengthOneOverNAndUnlimitedHinges) {
   const int n = GetParam();
-  Raw raw;
-  ASSERT_NO_FATAL_FAILURE(load(n, &raw));
-  const mjModel& m = *raw.m;
-  mjData* d = raw.d;
+  const mjModel& m = *m_;
+  mjData* d = d_;
   ASSERT_EQ(m.njnt, n);
   for (int j = 0; j < n; ++j) {
     EXPECT_EQ(m.jnt_type[j], mjJNT_HINGE) << j;
@@ -181,14 +178,12 @@ TEST_P(HornTest, TaskIsOmplsStartAndGoalBesideTheirNearestLatticeValues) {
 // collision, as CollisionChecker counts them), and CollisionChecker where mpm's Scene loads.
 TEST_P(HornTest, StartAndGoalAreFree) {
   const int n = GetParam();
-  Raw raw;
-  ASSERT_NO_FATAL_FAILURE(load(n, &raw));
   const TaskSet set = loadTaskSet(taskFile(n));
   const TaskRecord& t = set.tasks.at(0);
   auto contacts = [&](const std::vector<double>& q) {
-    for (int i = 0; i < n; ++i) raw.d->qpos[i] = q[i];
-    mj_forward(raw.m, raw.d);
-    return raw.d->ncon;
+    for (int i = 0; i < n; ++i) d_->qpos[i] = q[i];
+    mj_forward(m_, d_);
+    return d_->ncon;
   };
   EXPECT_EQ(contacts(*t.start_radians), 0);
   EXPECT_EQ(contacts(*t.goal_radians), 0);
