@@ -144,7 +144,7 @@ inline std::string describe(const Contacts& c) {
 // ---------------------------------------------------------------------------------------
 // File discovery.
 
-enum class Kind { kRobot, kMap, kScene, kOther };
+enum class Kind { kRobot, kMap, kScene, kHorn, kOther };
 
 struct SceneFile {
   fs::path path;  // absolute
@@ -157,6 +157,8 @@ inline Kind kindOf(const fs::path& rel) {
   if (depth == 1) return Kind::kScene;
   if (depth == 2 && *rel.begin() == "robots") return Kind::kRobot;
   if (depth == 2 && *rel.begin() == "maps") return Kind::kMap;
+  // OMPL's horn benchmark: whole scenes of their own kind (tests/mujoco/horn_test.cpp).
+  if (depth == 2 && *rel.begin() == "horn") return Kind::kHorn;
   return Kind::kOther;
 }
 

@@ -509,8 +509,12 @@ TEST(SceneFiles, ShipsTheDocumentedFiles) {
                           "panda_box.xml"}) {
     EXPECT_EQ(found.count(rel), 1u) << rel;
   }
+  for (int n : {5, 10, 15, 20}) {
+    EXPECT_EQ(found.count("horn/horn" + std::to_string(n) + ".xml"), 1u) << n;
+  }
   for (const SceneFile& f : allSceneFiles()) {
-    EXPECT_NE(f.kind, Kind::kOther) << f.rel << " is outside robots/, maps/ and the top level";
+    EXPECT_NE(f.kind, Kind::kOther)
+        << f.rel << " is outside robots/, maps/, horn/ and the top level";
   }
 }
 
