@@ -55,6 +55,77 @@ struct PopsAfter {
   bool operator()(const Entry& a, const Entry& b) const { return popsBefore(b.e, a.e); }
 };
 
+/// OPEN. Eager, the best-first search's own open list (detail::OpenList: buckets for whole
+/// f and g, a front slot, a branch-free heap), whose entries carry no edge cost and whose
+/// bucket entries come back without their parent: eager ARA* needs neither, the table
+/// holds both. Lazy, a binary heap of Entries: a candidate's parent and edge cost are its
+/// own until it is checked.
+class Open {
+ public:
+  explicit Open(bool lazy) : lazy_(lazy) {}
+  void reserve(std::size_t n) { lazy_ ? heap_.reserve(n) : list_.reserve(n); }
+  bool empty() const { return lazy_ ? heap_.empty() : list_.empty(); }
+  std::size_t size() const { return lazy_ ? heap_.size() : list_.size(); }
+  Entry top() const { return lazy_ ? heap_.front() : Entry{list_.top(), 0.0}; }
+  void pop() {
+    if (!lazy_) {
+      list_.pop();
+      return;
+    }
+    std::pop_heap(heap_.begin(), heap_.end(), PopsAfter{});
+    heap_.pop_back();
+  }
+  /// `entry.e.seq` must exceed every waiting entry's.
+  void push(const Entry& entry) {
+    if (!lazy_) {
+      list_.push(entry.e);
+      return;
+    }
+    heap_.push_back(entry);
+    std::push_heap(heap_.begin(), heap_.end(), PopsAfter{});
+  }
+  /// Appends every entry to `out` and empties OPEN: eager in the order they would pop.
+  void drainInto(std::vector<Entry>& out) {
+    if (lazy_) {
+      out.insert(out.end(), heap_.begin(), heap_.end());
+      heap_.clear();
+      return;
+    }
+    while (!list_.empty()) out.push_back(Entry{list_.pop(), 0.0});
+  }
+  /// OPEN becomes `entries` (emptied), f already the new weight's. Eager, they are pushed
+  /// again with new sequence numbers from `seq`, last to pop first, so that entries of equal
+  /// f and g keep the order they had in `entries`.
+  void refill(std::vector<Entry>& entries, std::uint64_t& seq) {
+    if (lazy_) {
+      heap_.swap(entries);
+      std::make_heap(heap_.begin(), heap_.end(), PopsAfter{});
+      entries.clear();
+      return;
+    }
+    for (std::size_t i = 0; i < entries.size(); ++i) entries[i].e.seq = entries.size() - i;
+    std::sort(entries.begin(), entries.end(), PopsAfter{});
+    for (Entry& entry : entries) {
+      entry.e.seq = seq++;
+      list_.push(entry.e);
+    }
+    entries.clear();
+  }
+  std::size_t bytes() const { return lazy_ ? heap_.capacity() * sizeof(Entry) : list_.bytes(); }
+  /// At most how much `extra` more entries add at the peak of a doubling.
+  std::size_t growthBytes(std::size_t extra) const {
+    if (!lazy_) return list_.growthBytes(extra);
+    return heap_.size() + extra > heap_.capacity()
+               ? 2 * std::max(heap_.capacity(), extra) * sizeof(Entry)
+               : 0;
+  }
+
+ private:
+  bool lazy_;
+  detail::OpenList list_;
+  std::vector<Entry> heap_;
+};
+
 /// What ARA* keeps per state besides the table's g and parent.
 struct Extra {
   double h = kUnknownH;
@@ -74,8 +145,9 @@ class Anytime {
         on_solution_(on_solution),
         stop_(stopOrDeadline(options.search)),
         table_(kInitialStates, problem.keyBound(), problem.indexesStates()),
-        start_(start) {
-    heap_.reserve(kInitialStates);
+        start_(start),
+        open_(options.search.lazy) {
+    open_.reserve(kInitialStates);
     extras_.reserve(kInitialStates);
   }
 
@@ -136,19 +208,17 @@ class Anytime {
       if (limitReached()) return stopped_;
       ++iteration_;
       for (Entry& entry : next_) entry.e.f = entry.e.g + weight_ * extras_[entry.e.state].h;
-      heap_.swap(next_);
-      std::make_heap(heap_.begin(), heap_.end(), PopsAfter{});
+      open_.refill(next_, seq_);
     }
   }
 
   /// One iteration of ARA*'s ImprovePath: until the goal's g is at most every open f.
   Iteration improvePath() {
-    while (!heap_.empty()) {
-      const Entry top = heap_.front();
+    while (!open_.empty()) {
+      const Entry top = open_.top();
       // The goal's f is its g (h = 0 there).
       if (top.e.f >= (goal_ == kNoNode ? kInf : table_[goal_].g)) return Iteration::kEnded;
-      std::pop_heap(heap_.begin(), heap_.end(), PopsAfter{});
-      heap_.pop_back();
+      open_.pop();
       const std::uint32_t n = top.e.state;
       Extra& extra = extras_[n];
       if (!lazy_) {
@@ -212,7 +282,7 @@ class Anytime {
         incons_.push_back(Entry{{0.0, g_new, 0, n, state}, s.cost});
       }
     }
-    stats_.max_open = std::max<std::uint64_t>(stats_.max_open, heap_.size() + incons_.size());
+    stats_.max_open = std::max<std::uint64_t>(stats_.max_open, open_.size() + incons_.size());
     return true;
   }
 
@@ -224,9 +294,10 @@ class Anytime {
       if (lazy_) return entry.e.g < table_[n].g;
       return entry.e.g == table_[n].g && extras_[n].closed_in != iteration_;
     };
-    for (const Entry& entry : heap_) {
-      if (live(entry)) next_.push_back(entry);
-    }
+    open_.drainInto(next_);
+    next_.erase(std::remove_if(next_.begin(), next_.end(),
+                               [&](const Entry& entry) { return !live(entry); }),
+                next_.end());
     for (Entry& entry : incons_) {
       const std::uint32_t n = entry.e.state;
       if (!lazy_) {
@@ -239,7 +310,6 @@ class Anytime {
       }
     }
     incons_.clear();
-    heap_.clear();
   }
 
   void publish(AnytimeResult& result, double lower) {
@@ -329,14 +399,14 @@ class Anytime {
   }
 
   void push(Entry entry) {
-    entry.e.seq = stats_.generated++;
-    heap_.push_back(entry);
-    std::push_heap(heap_.begin(), heap_.end(), PopsAfter{});
+    ++stats_.generated;
+    entry.e.seq = seq_++;
+    open_.push(entry);
   }
 
   std::uint64_t bytesHeld() const {
-    return table_.bytes() +
-           (heap_.capacity() + next_.capacity() + incons_.capacity()) * sizeof(Entry) +
+    return table_.bytes() + open_.bytes() +
+           (next_.capacity() + incons_.capacity()) * sizeof(Entry) +
            extras_.capacity() * sizeof(Extra) + successors_.capacity() * sizeof(Successor) +
            problem_.memoryBytes();
   }
@@ -349,8 +419,7 @@ class Anytime {
       return size + k > capacity ? 2 * std::max(capacity, k) * bytes : 0;
     };
     // The next iteration's OPEN is gathered beside this one's: as large again.
-    return table_.growthBytes(k, problem_.indexedStates() + 2 * k) +
-           doubling(heap_.size(), heap_.capacity(), sizeof(Entry)) +
+    return table_.growthBytes(k, problem_.indexedStates() + 2 * k) + open_.growthBytes(k) +
            doubling(incons_.size(), incons_.capacity(), sizeof(Entry)) +
            doubling(extras_.size(), extras_.capacity(), sizeof(Extra)) +
            problem_.memoryGrowthBound();
@@ -368,7 +437,7 @@ class Anytime {
   StateTable table_;
   StateKey start_;
   std::vector<Extra> extras_;  ///< by node
-  std::vector<Entry> heap_;    ///< OPEN
+  Open open_;
   std::vector<Entry> incons_;  ///< INCONS: eager, states; lazy, candidates
   std::vector<Entry> next_;    ///< the next iteration's OPEN, being gathered
   std::vector<Successor> successors_;
@@ -376,6 +445,7 @@ class Anytime {
   std::uint32_t iteration_ = 0;
   std::uint32_t goal_ = kNoNode;
   std::uint64_t closed_ = 0;
+  std::uint64_t seq_ = 0;  ///< the next push's sequence number (Open::push)
   SearchStatus stopped_ = SearchStatus::kTimeout;
   SearchStats stats_;
   Clock::time_point begin_;
