@@ -208,7 +208,8 @@ TEST_F(SpatialArmTest, ReachBoundsTheSiteAroundEveryAxis) {
 TEST_F(SpatialArmTest, ReachIsTheSumOfTheLinkLengths) {
   // Each UR5e row offsets the next joint's anchor by one of a or d, so the anchors are
   // the DH offsets apart and the bound from joint i sums the offsets from row i + 1 on.
-  const ArmReach& reach = robot("ur5e")->reach();
+  const auto scene = robot("ur5e");  // the reach lives as long as its scene
+  const ArmReach& reach = scene->reach();
   EXPECT_NEAR(reach.from_joint[5], 0.0996, 1e-12);
   EXPECT_NEAR(reach.from_joint[4], 0.0996 + 0.0997, 1e-12);
   EXPECT_NEAR(reach.from_joint[3], 0.0996 + 0.0997 + 0.1333, 1e-12);
