@@ -26,8 +26,7 @@ class SpatialGoalsCommand : public ::testing::Test {
            ("mpm_spatial_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
-    std::ofstream(path("arm.xml"))
-        << goalArm3(spatialSphere("ball", 0.25, 0.2, 0.35, 0.08));
+    std::ofstream(path("arm.xml")) << goalArm3(spatialSphere("ball", 0.25, 0.2, 0.35, 0.08));
     scene_ = "--scene " + path("arm.xml") + " --units 32";
   }
   void TearDown() override { fs::remove_all(dir_); }
