@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "goal_sampling.h"
 #include "mpm/bridge/state_space.h"
 
 namespace mpm::bridge {
@@ -171,24 +172,11 @@ bool EndEffectorGoalRegion::drawInverseKinematics(std::vector<double>& q) const 
 }
 
 void EndEffectorGoalRegion::sampleGoal(ob::State* st) const {
-  const ob::StateSpace& space = *si_->getStateSpace();
-  std::vector<double> q(dof_, 0.0);
-  if (maxSampleCount() > 0) {
-    for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
-      if (!drawInverseKinematics(q)) continue;
-      copyFromJoints(space, q, st);
-      // The closed form is exact up to rounding; the region test is the word that counts.
-      if (isSatisfied(st) && si_->isValid(st)) return;
-    }
-  }
-  // No valid goal state found: one the planners' input checks reject.
-  copyFromJoints(space, q, st);
-  auto* first = st->as<ob::CompoundState>()->components[0];
-  if (ranges_[0].wraps) {
-    first->as<ob::SO2StateSpace::StateType>()->value = 2.0 * M_PI;
-  } else {
-    first->as<ob::RealVectorStateSpace::StateType>()->values[0] = ranges_[0].upper + 1.0;
-  }
+  // The closed form is exact up to rounding; the region test is the word that counts.
+  detail::sampleJointGoal(
+      *si_->getStateSpace(), ranges_, maxSampleCount() > 0 ? kMaxAttempts : 0,
+      [this](std::vector<double>& q) { return drawInverseKinematics(q); },
+      [this](const ob::State* s) { return isSatisfied(s) && si_->isValid(s); }, st);
 }
 
 }  // namespace mpm::bridge

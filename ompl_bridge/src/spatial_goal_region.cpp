@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "goal_sampling.h"
 #include "mpm/bridge/end_effector_goal_region.h"
 #include "mpm/bridge/state_space.h"
 
@@ -237,23 +238,13 @@ bool SpatialGoalRegion::solveFromDraw(std::vector<double>& q) const {
 }
 
 void SpatialGoalRegion::sampleGoal(ob::State* st) const {
-  const ob::StateSpace& space = *si_->getStateSpace();
-  std::vector<double> q(dof_, 0.0);
-  if (maxSampleCount() > 0) {
-    for (int restart = 0; restart < kMaxRestarts; ++restart) {
-      if (!solveFromDraw(q)) continue;
-      copyFromJoints(space, q, st);
-      if (si_->satisfiesBounds(st) && isSatisfied(st) && si_->isValid(st)) return;
-    }
-  }
-  // No valid goal state found: one the planners' input checks reject.
-  copyFromJoints(space, q, st);
-  auto* first = st->as<ob::CompoundState>()->components[0];
-  if (ranges_[0].wraps) {
-    first->as<ob::SO2StateSpace::StateType>()->value = 2.0 * M_PI;
-  } else {
-    first->as<ob::RealVectorStateSpace::StateType>()->values[0] = ranges_[0].upper + 1.0;
-  }
+  detail::sampleJointGoal(
+      *si_->getStateSpace(), ranges_, maxSampleCount() > 0 ? kMaxRestarts : 0,
+      [this](std::vector<double>& q) { return solveFromDraw(q); },
+      [this](const ob::State* s) {
+        return si_->satisfiesBounds(s) && isSatisfied(s) && si_->isValid(s);
+      },
+      st);
 }
 
 std::shared_ptr<ob::GoalSampleableRegion> makeEndEffectorGoal(
