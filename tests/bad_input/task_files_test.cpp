@@ -18,8 +18,7 @@ INSTANTIATE_TEST_SUITE_P(
         bench("missing", "none.json", {"task file '{dir}/none.json' cannot be read"}),
         bench("folder", "", {"task file '{dir}/' is not a regular file"}),
         bench("empty", "tasks_empty.json", {"task file '{dir}/tasks_empty.json' is empty"}),
-        bench("truncated", "tasks_truncated.json",
-              {"{dir}/tasks_truncated.json: not valid JSON"}),
+        bench("truncated", "tasks_truncated.json", {"{dir}/tasks_truncated.json: not valid JSON"}),
         bench("malformed", "tasks_malformed.json", {"{dir}/tasks_malformed.json: not valid JSON"}),
         bench("not_an_object", "tasks_not_object.json",
               {"{dir}/tasks_not_object.json: top level: expected an object"}),
@@ -55,10 +54,13 @@ INSTANTIATE_TEST_SUITE_P(
         bench("scen_wrong_robot", "3_joints.scen",
               {"{dir}/3_joints.scen: scene.joints: the tasks are for an arm of 3 joints"}),
         BadInput{"cspace_wrong_robot",
-                 "cspace --tasks {dir}/tasks_3_joints.json --out {out}.png", 2,
+                 "cspace --tasks {dir}/tasks_3_joints.json --out {out}.png",
+                 2,
                  {"{dir}/tasks_3_joints.json: scene.joints: the tasks are for an arm of 3 joints"}},
-        BadInput{"cspace_off_lattice", "cspace --tasks {dir}/tasks_off_lattice.json --out {out}.png",
-                 2, {"{dir}/tasks_off_lattice.json: tasks[0].goal (task 7): joint 2 value 100000"}}),
+        BadInput{"cspace_off_lattice",
+                 "cspace --tasks {dir}/tasks_off_lattice.json --out {out}.png",
+                 2,
+                 {"{dir}/tasks_off_lattice.json: tasks[0].goal (task 7): joint 2 value 100000"}}),
     caseName);
 
 }  // namespace
