@@ -1,7 +1,5 @@
 #include "bench/planner_specs.h"
 
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
@@ -34,6 +32,7 @@
 #include <typeinfo>
 
 #include "cli/arguments.h"
+#include "mpm/bridge/any_space_path_length.h"
 #include "mpm/bridge/lattice_planner.h"
 
 namespace mpm::apps {
@@ -48,19 +47,6 @@ Factory make() {
   return [](const ompl::base::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
 }
 
-// OMPL 1.5.2's BIT* and Informed RRT* sample the informed set of the problem's objective,
-// and the path-length objective's direct sampler knows only RealVector, SE2 and SE3 spaces:
-// on ours (SO2 x bounded reals) they throw before planning. The same objective with
-// rejection sampling, which works on any space, lets them run.
-class AnySpacePathLength : public ob::PathLengthOptimizationObjective {
- public:
-  using PathLengthOptimizationObjective::PathLengthOptimizationObjective;
-  ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
-                                                   unsigned int max_calls) const override {
-    return std::make_shared<ob::RejectionInfSampler>(pdef, max_calls);
-  }
-};
-
 // P with that objective where the problem has none or OMPL's plain path-length one (which
 // P would install itself, and which RRT*, run before P on the same task, leaves there).
 template <typename P>
@@ -71,7 +57,7 @@ class WithAnySpaceInformedSampling : public P {
     if (this->pdef_) {
       const ob::OptimizationObjectivePtr& given = this->pdef_->getOptimizationObjective();
       if (!given || typeid(*given) == typeid(ob::PathLengthOptimizationObjective)) {
-        auto objective = std::make_shared<AnySpacePathLength>(this->si_);
+        auto objective = std::make_shared<bridge::AnySpacePathLength>(this->si_);
         if (given) objective->setCostThreshold(given->getCostThreshold());
         this->pdef_->setOptimizationObjective(objective);
       }

@@ -6,8 +6,6 @@
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -16,6 +14,7 @@
 #include <cmath>
 
 #include "bridge_test.h"
+#include "mpm/bridge/any_space_path_length.h"
 #include "mpm/bridge/lattice_planner.h"
 #include "mpm/mujoco/collision_checker.h"
 #include "mpm/mujoco/plan_replay.h"
@@ -69,17 +68,6 @@ PoseGoal poseAt(const mujoco::Scene& scene, const std::vector<double>& q, double
   goal.orientation_tolerance = angle;
   return goal;
 }
-
-// OMPL 1.5.2's path-length direct informed sampler knows no SO2 spaces (BIT* would throw):
-// rejection sampling, as `mpm bench` gives BIT* (apps/bench/planner_specs.cpp).
-class AnySpacePathLength : public ob::PathLengthOptimizationObjective {
- public:
-  using PathLengthOptimizationObjective::PathLengthOptimizationObjective;
-  ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
-                                                   unsigned int max_calls) const override {
-    return std::make_shared<ob::RejectionInfSampler>(pdef, max_calls);
-  }
-};
 
 class SpatialGoalRegionTest : public test::BridgeTest {
  protected:
